@@ -1,0 +1,274 @@
+"""The Derivation record: named steps that lead, by sympy work, to a result.
+
+A derivation is built by one ``derive_*`` function in a slide-group module. It
+states what is given, takes steps (each a sympy expression with a sentence of
+prose), proves claims (each claim is simplified by sympy and must hold), records
+errata (claims printed on a slide that sympy shows to be false), and concludes
+with named results. ``check()`` then compares the main result with the formula
+transcribed from the slide in :mod:`quatlearn.derive.slides`.
+
+    d = Derivation("inverse", "Conjugate, magnitude, inverse", slides=(7,))
+    q = d.given("a quaternion", quaternion("w x y z"))
+    d.step("its conjugate", conjugate(q), why="negate the vector part")
+    ...
+    return d.conclude(inverse, slide_formula=slides.SLIDE_7_INVERSE)
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any, Callable
+
+import sympy as sp
+
+from ..errors import DerivationError, SlideMismatchError
+
+#: A claim is proven when this simplifier reduces ``lhs - rhs`` to zero.
+Simplifier = Callable[[sp.Expr], sp.Expr]
+
+
+@dataclass(frozen=True)
+class Step:
+    """One line of a derivation: prose, the sympy object it produced, and why."""
+
+    text: str
+    expr: Any
+    why: str = ""
+    #: ``True`` for a proven claim, ``False`` for a claim shown false (an
+    #: erratum), ``None`` for a plain step that asserts nothing.
+    holds: bool | None = None
+
+    @property
+    def latex(self) -> str:
+        return to_latex(self.expr)
+
+
+@dataclass(frozen=True)
+class Erratum:
+    """Something a slide prints that the derivation shows to be wrong."""
+
+    slide: int
+    printed: str
+    correct: str
+    explanation: str
+    counterexample: str = ""
+
+
+@dataclass
+class Derivation:
+    """A step-by-step derivation of one slide formula (or of one result beyond the slides)."""
+
+    name: str
+    title: str
+    slides: tuple[int, ...]
+    steps: list[Step] = field(default_factory=list)
+    errata: list[Erratum] = field(default_factory=list)
+    results: dict[str, Any] = field(default_factory=dict)
+    #: key of the main result in ``results``
+    main: str = ""
+    #: the formula as the slide prints it, transcribed in ``slides.py`` (None beyond the slides)
+    slide_formula: Any = None
+    #: how to compare ``result`` with ``slide_formula``: returns a list of mismatch descriptions
+    comparer: Callable[[Any, Any], list[str]] | None = None
+
+    # -- building -------------------------------------------------------------------------
+
+    def given(self, text: str, expr: Any) -> Any:
+        """State a starting point (a definition, an axiom, an input)."""
+        self.steps.append(Step(text, expr, why="given"))
+        return expr
+
+    def step(self, text: str, expr: Any, why: str = "") -> Any:
+        """Record one step of work and return its expression for the next step."""
+        self.steps.append(Step(text, expr, why))
+        return expr
+
+    def claim(
+        self,
+        text: str,
+        lhs: Any,
+        rhs: Any,
+        why: str = "",
+        simplify: Simplifier = sp.simplify,
+    ) -> sp.Equality | sp.Matrix:
+        """Prove ``lhs == rhs`` with sympy; raise DerivationError if it does not hold."""
+        if not _equal(lhs, rhs, simplify):
+            raise DerivationError(f"{self.name}: claim failed: {text}: {lhs} != {rhs}")
+        shown = _as_equation(lhs, rhs)
+        self.steps.append(Step(text, shown, why, holds=True))
+        return shown
+
+    def refute(
+        self,
+        text: str,
+        lhs: Any,
+        rhs: Any,
+        why: str = "",
+        simplify: Simplifier = sp.simplify,
+    ) -> Any:
+        """Show with sympy that ``lhs == rhs`` is false; raise DerivationError if it holds."""
+        if _equal(lhs, rhs, simplify):
+            raise DerivationError(f"{self.name}: expected a counter-example, but {text} holds")
+        shown = sp.Ne(lhs, rhs, evaluate=False) if not _is_matrix(lhs) else _as_equation(lhs, rhs)
+        self.steps.append(Step(text, shown, why, holds=False))
+        return shown
+
+    def erratum(self, erratum: Erratum) -> None:
+        """Record what the slide gets wrong (after a ``refute`` step has shown it)."""
+        self.errata.append(erratum)
+
+    def conclude(
+        self,
+        main: str,
+        results: dict[str, Any],
+        slide_formula: Any = None,
+        comparer: Callable[[Any, Any], list[str]] | None = None,
+    ) -> Derivation:
+        """Name the results; ``main`` is the key of the one compared with the slide."""
+        if main not in results:
+            raise DerivationError(f"{self.name}: main result {main!r} not in {sorted(results)}")
+        self.main = main
+        self.results = dict(results)
+        self.slide_formula = slide_formula
+        self.comparer = comparer
+        return self
+
+    # -- using ----------------------------------------------------------------------------
+
+    @property
+    def result(self) -> Any:
+        """The main result (what the slide prints, where it prints it)."""
+        return self.results[self.main]
+
+    def check(self) -> None:
+        """Raise SlideMismatchError when the derived result differs from the slide's formula.
+
+        A derivation beyond the slides has no slide formula; its check verifies that it
+        reached a result. Errata do not fail the check: the slide's wrong claim was shown
+        false during the derivation, and the derived result is what is compared.
+        """
+        if not self.results:
+            raise SlideMismatchError(f"{self.name}: derivation produced no result")
+        if self.slide_formula is None:
+            return
+        compare = self.comparer or compare_expressions
+        problems = compare(self.result, self.slide_formula)
+        if problems:
+            listing = "\n  ".join(problems)
+            raise SlideMismatchError(
+                f"{self.name} (slide {_slide_range(self.slides)}): the derived result differs "
+                f"from the slide's formula:\n  {listing}"
+            )
+
+    # -- rendering ------------------------------------------------------------------------
+
+    def to_text(self) -> str:
+        """Plain text, one numbered step per block (for terminals and logs)."""
+        lines = [f"{self.title}  [{self.name}, slide {_slide_range(self.slides)}]"]
+        for number, step in enumerate(self.steps, 1):
+            mark = {True: " [proved]", False: " [false]", None: ""}[step.holds]
+            why = f"  ({step.why})" if step.why and step.why != "given" else ""
+            lines.append(f"{number}. {step.text}{mark}{why}")
+            lines.extend("     " + row for row in sp.pretty(step.expr, use_unicode=True).splitlines())
+        lines.append("Result:")
+        lines.extend("     " + row for row in sp.pretty(self.result, use_unicode=True).splitlines())
+        lines.extend(f"Erratum (slide {e.slide}): {e.explanation}" for e in self.errata)
+        return "\n".join(lines)
+
+    def to_markdown(self) -> str:
+        """Markdown with inline LaTeX (what Jupyter renders)."""
+        out = [f"### {self.title}", f"*derivation `{self.name}`, slide {_slide_range(self.slides)}*", ""]
+        for number, step in enumerate(self.steps, 1):
+            mark = {True: " ✓", False: " ✗", None: ""}[step.holds]
+            why = f" — *{step.why}*" if step.why and step.why != "given" else ""
+            out.append(f"{number}. {step.text}{mark}{why}")
+            out.append(f"   $$ {step.latex} $$")
+        out.append(f"**Result** $$ {to_latex(self.result)} $$")
+        for e in self.errata:
+            out.append(
+                f"> **Erratum, slide {e.slide}.** The slide prints ${e.printed}$; "
+                f"the derivation gives ${e.correct}$. {e.explanation}"
+            )
+        return "\n".join(out)
+
+    def to_latex(self) -> str:
+        """A LaTeX ``align*`` of the steps, for papers and ``--format latex``."""
+        rows = [rf"&\text{{{_latex_text(s.text)}}}: && {s.latex}" for s in self.steps]
+        rows.append(rf"&\textbf{{Result}}: && {to_latex(self.result)}")
+        return "\\begin{align*}\n" + " \\\\\n".join(rows) + "\n\\end{align*}"
+
+    def _repr_markdown_(self) -> str:
+        return self.to_markdown()
+
+    def __str__(self) -> str:
+        return self.to_text()
+
+
+# -- helpers ------------------------------------------------------------------------------
+
+
+def to_latex(obj: Any) -> str:
+    """LaTeX for a sympy object, or for a dict of them (such as the identity table)."""
+    if isinstance(obj, dict):
+        cells = [rf"{_latex_key(k)} \mapsto {to_latex(v)}" for k, v in obj.items()]
+        return r"\begin{gathered}" + r" \\ ".join(cells) + r"\end{gathered}"
+    if isinstance(obj, str):
+        return rf"\text{{{_latex_text(obj)}}}"
+    return sp.latex(obj)
+
+
+def _latex_key(key: Any) -> str:
+    if isinstance(key, tuple):
+        return "".join(str(k) for k in key)
+    return rf"\text{{{_latex_text(str(key))}}}"
+
+
+def _latex_text(text: str) -> str:
+    return text.replace("\\", r"\backslash ").replace("{", r"\{").replace("}", r"\}").replace(
+        "_", r"\_"
+    ).replace("%", r"\%").replace("&", r"\&").replace("#", r"\#")
+
+
+def _slide_range(slides: tuple[int, ...]) -> str:
+    if not slides:
+        return "beyond the slides"
+    if len(slides) == 1:
+        return str(slides[0])
+    return f"{slides[0]}–{slides[-1]}"
+
+
+def _is_matrix(obj: Any) -> bool:
+    return isinstance(obj, sp.MatrixBase)
+
+
+def _as_equation(lhs: Any, rhs: Any) -> Any:
+    if _is_matrix(lhs) or _is_matrix(rhs):
+        return sp.Tuple(sp.ImmutableMatrix(lhs), sp.ImmutableMatrix(rhs))
+    return sp.Eq(lhs, rhs, evaluate=False)
+
+
+def _equal(lhs: Any, rhs: Any, simplify: Simplifier) -> bool:
+    if _is_matrix(lhs) or _is_matrix(rhs):
+        lhs, rhs = sp.Matrix(lhs), sp.Matrix(rhs)
+        if lhs.shape != rhs.shape:
+            return False
+        return all(simplify(sp.expand(a - b)) == 0 for a, b in zip(lhs, rhs))
+    return simplify(sp.expand(sp.sympify(lhs) - sp.sympify(rhs))) == 0
+
+
+def compare_expressions(derived: Any, printed: Any) -> list[str]:
+    """Entry-by-entry comparison of a derived result with a slide's printed formula."""
+    if _is_matrix(derived) or _is_matrix(printed):
+        derived, printed = sp.Matrix(derived), sp.Matrix(printed)
+        if derived.shape != printed.shape:
+            return [f"shape {derived.shape} derived, {printed.shape} on the slide"]
+        problems = []
+        for row in range(derived.rows):
+            for col in range(derived.cols):
+                a, b = derived[row, col], printed[row, col]
+                if sp.simplify(sp.expand(a - b)) != 0:
+                    problems.append(f"entry [{row}, {col}]: derived {a}, slide prints {b}")
+        return problems
+    if sp.simplify(sp.expand(sp.sympify(derived) - sp.sympify(printed))) != 0:
+        return [f"derived {derived}, slide prints {printed}"]
+    return []
