@@ -33,6 +33,7 @@ _REGISTRY: dict[str, tuple[str, str]] = {
     "rotation-matrix": ("rotation", "derive_rotation_matrix"),
     "rpy-to-quaternion": ("rpy", "derive_rpy_to_quaternion"),
     "quaternion-to-rpy": ("rpy", "derive_quaternion_to_rpy"),
+    "euler-angles": ("euler", "derive_euler_angles"),
     "matrix-to-quaternion": ("rotation", "derive_matrix_to_quaternion"),
     "normalize": ("beyond", "derive_normalize"),
     "axis-angle-from-quaternion": ("beyond", "derive_axis_angle_from_quaternion"),
