@@ -1,0 +1,161 @@
+"""Which generated function comes from which derivation result, with which arguments.
+
+Every numeric formula in quatlearn is one row of :data:`SPECS`: a function name, the
+derivation and the key in its ``results``, and the arguments as the slide symbols they
+bind. Vectors and 3×3 matrices are flat on the last axis (a matrix is its nine entries,
+row-major), so every target sees the same shapes: ``(k,)`` components or a scalar.
+
+Some rows are building blocks rather than public functions (``from_matrix_w`` is one
+branch of Shepperd's method): the numeric layers (``quatlearn.scalar``,
+``quatlearn.numeric``, the C header's public part) add the control flow around them.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import lru_cache
+
+import sympy as sp
+
+from ..derive import get
+from ..derive.symbols import (
+    axis_angle_symbols,
+    matrix_symbols,
+    point_symbols,
+    quaternion_symbols,
+    rpy_symbols,
+)
+
+
+@dataclass(frozen=True)
+class Argument:
+    """One argument: its name in the generated signature and the symbols it binds."""
+
+    name: str
+    symbols: tuple[sp.Symbol, ...]
+    doc: str
+    scalar: bool = False
+
+    @property
+    def size(self) -> int:
+        """0 for a scalar argument, else the number of components on the last axis."""
+        return 0 if self.scalar else len(self.symbols)
+
+
+@dataclass(frozen=True)
+class FunctionSpec:
+    """A generated function: ``name(*arguments) -> output`` from one derivation result."""
+
+    name: str
+    derivation: str
+    result: str
+    arguments: tuple[Argument, ...]
+    summary: str
+
+    def expressions(self) -> list[sp.Expr]:
+        """The output components, flattened row-major (a scalar result is one component)."""
+        value = get(self.derivation).results[self.result]
+        if isinstance(value, sp.MatrixBase):
+            return list(value)
+        return [sp.sympify(value)]
+
+    @property
+    def output_shape(self) -> tuple[int, ...]:
+        """``()`` for a scalar, ``(k,)`` for a column, ``(3, 3)`` for a matrix."""
+        value = get(self.derivation).results[self.result]
+        if not isinstance(value, sp.MatrixBase):
+            return ()
+        return (value.rows,) if value.cols == 1 else value.shape
+
+    @property
+    def output_size(self) -> int:
+        """0 for a scalar output, else the number of components (flattened)."""
+        shape = self.output_shape
+        return 0 if not shape else shape[0] * (shape[1] if len(shape) > 1 else 1)
+
+
+def _quaternion(name: str, suffix: str = "") -> Argument:
+    return Argument(name, quaternion_symbols(suffix), "(w, x, y, z)")
+
+
+def _scalar(name: str, symbol: sp.Symbol, doc: str) -> Argument:
+    return Argument(name, (symbol,), doc, scalar=True)
+
+
+@lru_cache(maxsize=1)
+def specs() -> tuple[FunctionSpec, ...]:
+    """Every generated function, in a fixed order (the order of the generated files)."""
+    q, p, q2 = _quaternion("q"), _quaternion("p", "1"), _quaternion("q", "2")
+    (ax, ay, az), beta = axis_angle_symbols()
+    phi, theta, psi = rpy_symbols()
+    omega, t = sp.Symbol("Omega", real=True), sp.Symbol("t", real=True)
+    vector = Argument("v", point_symbols(), "(x, y, z)")
+    axis = Argument("axis", (ax, ay, az), "(x, y, z)")
+    matrix = Argument("m", tuple(matrix_symbols()), "(m00, m01, …, m22), row-major")
+    q0, q1 = _quaternion("q0", "0"), _quaternion("q1", "1")
+    return (
+        FunctionSpec("multiply", "product", "product", (p, q2), "Hamilton product p q."),
+        FunctionSpec("conjugate", "inverse", "conjugate", (q,), "Conjugate q*."),
+        FunctionSpec("norm", "inverse", "norm", (q,), "Magnitude ‖q‖."),
+        FunctionSpec("inverse", "inverse", "inverse", (q,), "Inverse q*/‖q‖² (q ≠ 0)."),
+        FunctionSpec("normalize", "normalize", "normalized", (q,), "q/‖q‖ (q ≠ 0)."),
+        FunctionSpec(
+            "rotate", "point-rotation", "rotated_any_norm", (q, vector),
+            "Vector part of q (0, v) q⁻¹ (q ≠ 0).",
+        ),
+        FunctionSpec(
+            "to_matrix", "rotation-matrix", "matrix_any_norm", (q,),
+            "Rotation matrix of q, row-major (q ≠ 0).",
+        ),
+        FunctionSpec(
+            "from_axis_angle", "axis-angle", "quaternion_any_axis",
+            (axis, _scalar("angle", beta, "angle in radians")),
+            "cos(β/2) + sin(β/2) a/‖a‖ (a ≠ 0).",
+        ),
+        FunctionSpec(
+            "from_rpy", "rpy-to-quaternion", "quaternion",
+            (
+                _scalar("roll", phi, "about x, radians"),
+                _scalar("pitch", theta, "about y, radians"),
+                _scalar("yaw", psi, "about z, radians"),
+            ),
+            "q_z(yaw) q_y(pitch) q_x(roll) (slide 13).",
+        ),
+        FunctionSpec(
+            "to_rpy_regular", "quaternion-to-rpy", "rpy_robust", (q,),
+            "(roll, pitch, yaw) from the half-angle sums (away from gimbal lock).",
+        ),
+        FunctionSpec(
+            "lock_terms", "quaternion-to-rpy", "lock_terms", (q,),
+            "((w−y)² + (x+z)², (w+y)² + (x−z)²)/‖q‖²: 1 ∓ sin(pitch); 0 at gimbal lock.",
+        ),
+        FunctionSpec(
+            "gimbal_north", "quaternion-to-rpy", "gimbal_north", (q,),
+            "(roll, π/2, 0) at pitch = +90°.",
+        ),
+        FunctionSpec(
+            "gimbal_south", "quaternion-to-rpy", "gimbal_south", (q,),
+            "(roll, −π/2, 0) at pitch = −90°.",
+        ),
+        *(
+            FunctionSpec(
+                f"from_matrix_{part}", "matrix-to-quaternion", f"branch_{part}", (matrix,),
+                f"Shepperd's branch where |{part}| is the largest component.",
+            )
+            for part in "wxyz"
+        ),
+        FunctionSpec(
+            "rotation_angle", "axis-angle-from-quaternion", "angle", (q,),
+            "2 atan2(‖v‖, w), in [0, 2π].",
+        ),
+        FunctionSpec(
+            "rotation_axis", "axis-angle-from-quaternion", "axis", (q,),
+            "v/‖v‖ (v ≠ 0).",
+        ),
+        FunctionSpec("dot", "slerp", "cos_omega", (q0, q1), "q0 · q1."),
+        FunctionSpec(
+            "slerp_formula", "slerp", "slerp",
+            (q0, q1, _scalar("t", t, "fraction"), _scalar("omega", omega, "angle, radians")),
+            "(sin((1−t)Ω) q0 + sin(tΩ) q1)/sin Ω (Ω ≠ 0).",
+        ),
+    )
