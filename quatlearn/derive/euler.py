@@ -21,7 +21,15 @@ symbols ``m00 … m22``:
 ``angles_tait_bryan``, ``angles_proper``
     3×1 ``(a_i, a_j, a_k)`` from a canonical rotation matrix, away from gimbal lock;
 ``angles_tait_bryan_locked``, ``angles_proper_locked``
-    3×1, the branch used at gimbal lock (``a_k`` set to 0).
+    3×1, the branch used at gimbal lock (``a_k`` set to 0);
+``cos_tait_bryan``, ``sin_proper``
+    scalars ``|cos a_j|`` and ``|sin a_j|`` read off the matrix: the gimbal-lock tests;
+``tf_pitch_solutions``
+    2×1, tf's two pitch solutions ``−asin m20`` and ``π + asin m20`` (``Matrix3x3.h``);
+``tf_roll_yaw``
+    2×1 ``(roll, yaw)`` given the matrix and one pitch ``a_j``, as tf divides by ``cos a_j``;
+``tf_locked_down``, ``tf_locked_up``
+    3×1 ``(roll, pitch, yaw)`` of tf's gimbal branches (``m20 = −1`` and ``m20 = +1``).
 """
 
 from __future__ import annotations
@@ -215,8 +223,9 @@ def derive_euler_angles() -> Derivation:
     )
 
     m = matrix_symbols()
-    angles_tait_bryan, locked_tait_bryan = _back_from_tait_bryan(d, matrix_tait_bryan, m)
-    angles_proper, locked_proper = _back_from_proper(d, matrix_proper, m)
+    back_tait_bryan = _back_from_tait_bryan(d, matrix_tait_bryan, m)
+    back_proper = _back_from_proper(d, matrix_proper, m)
+    tf_route = _tf_route(d, matrix_tait_bryan, m)
 
     return d.conclude(
         "quaternion_tait_bryan",
@@ -225,10 +234,9 @@ def derive_euler_angles() -> Derivation:
             "quaternion_proper": proper,
             "matrix_tait_bryan": matrix_tait_bryan,
             "matrix_proper": matrix_proper,
-            "angles_tait_bryan": angles_tait_bryan,
-            "angles_tait_bryan_locked": locked_tait_bryan,
-            "angles_proper": angles_proper,
-            "angles_proper_locked": locked_proper,
+            **back_tait_bryan,
+            **back_proper,
+            **tf_route,
         },
         slide_formula=slides.slide_13_rpy(),
         comparer=lambda derived, printed: compare_expressions(
@@ -237,9 +245,7 @@ def derive_euler_angles() -> Derivation:
     )
 
 
-def _back_from_tait_bryan(
-    d: Derivation, matrix: sp.Matrix, m: sp.Matrix
-) -> tuple[sp.Matrix, sp.Matrix]:
+def _back_from_tait_bryan(d: Derivation, matrix: sp.Matrix, m: sp.Matrix) -> dict[str, sp.Expr]:
     """Read ``a_i, a_j, a_k`` off ``R_z(a_k) R_y(a_j) R_x(a_i)``; the branch at cos a_j = 0."""
     a_i, a_j, a_k = angle_symbols()
     d.claim("the bottom-left entry is −sin a_j", matrix[2, 0], -sp.sin(a_j))
@@ -279,10 +285,14 @@ def _back_from_tait_bryan(
         "at gimbal lock put a_k = 0 and read a_i from the middle row",
         sp.Matrix([sp.atan2(-m[1, 2], m[1, 1]), sp.atan2(-m[2, 0], cos_j), 0]),
     )
-    return regular, locked
+    return {
+        "angles_tait_bryan": regular,
+        "angles_tait_bryan_locked": locked,
+        "cos_tait_bryan": cos_j,
+    }
 
 
-def _back_from_proper(d: Derivation, matrix: sp.Matrix, m: sp.Matrix) -> tuple[sp.Matrix, sp.Matrix]:
+def _back_from_proper(d: Derivation, matrix: sp.Matrix, m: sp.Matrix) -> dict[str, sp.Expr]:
     """Read ``a_i, a_j, a_k`` off ``R_x(a_k) R_y(a_j) R_x(a_i)``; the branch at sin a_j = 0."""
     a_i, a_j, a_k = angle_symbols()
     d.claim("the top-left entry is cos a_j", matrix[0, 0], sp.cos(a_j))
@@ -317,4 +327,44 @@ def _back_from_proper(d: Derivation, matrix: sp.Matrix, m: sp.Matrix) -> tuple[s
         "at gimbal lock put a_k = 0 and read a_i from the middle row",
         sp.Matrix([sp.atan2(-m[1, 2], m[1, 1]), sp.atan2(sin_j, m[0, 0]), 0]),
     )
-    return regular, locked
+    return {"angles_proper": regular, "angles_proper_locked": locked, "sin_proper": sin_j}
+
+
+def _tf_route(d: Derivation, matrix: sp.Matrix, m: sp.Matrix) -> dict[str, sp.Matrix]:
+    """tf's ``Matrix3x3::getEulerYPR`` (tf/LinearMath/Matrix3x3.h): asin, two solutions, row 0 at lock."""
+    a_i, a_j, a_k = angle_symbols()
+    pitches = d.step(
+        "tf's route: the two pitches whose sine is −m20 (tf's solution 1 and solution 2)",
+        sp.Matrix([-sp.asin(m[2, 0]), sp.pi + sp.asin(m[2, 0])]),
+    )
+    d.claim("both have sine −m20", pitches.applyfunc(sp.sin), sp.Matrix([-m[2, 0], -m[2, 0]]))
+    roll_yaw = d.step(
+        "tf divides the bottom row and the first column by cos a_j (negative for solution 2)",
+        sp.Matrix(
+            [
+                sp.atan2(m[2, 1] / sp.cos(a_j), m[2, 2] / sp.cos(a_j)),
+                sp.atan2(m[1, 0] / sp.cos(a_j), m[0, 0] / sp.cos(a_j)),
+            ]
+        ),
+        why="both entries of each pair share the factor cos a_j, so atan2 sees (sin, cos)",
+    )
+    for pitch, signs, combined in ((sp.pi / 2, 1, a_i - a_k), (-sp.pi / 2, -1, a_i + a_k)):
+        d.claim(
+            f"tf at gimbal lock, a_j = {pitch}: {'' if signs > 0 else '−'}(m01, m02) = "
+            f"(sin, cos) of {combined}",
+            signs * sp.Matrix([matrix[0, 1], matrix[0, 2]]).subs(a_j, pitch),
+            sp.Matrix([sp.sin(combined), sp.cos(combined)]),
+            simplify=_trig_zero,
+        )
+    return {
+        "tf_pitch_solutions": pitches,
+        "tf_roll_yaw": roll_yaw,
+        "tf_locked_down": d.step(
+            "tf with m20 = −1 ('gimbal locked down'): yaw 0, pitch π/2",
+            sp.Matrix([sp.atan2(m[0, 1], m[0, 2]), sp.pi / 2, 0]),
+        ),
+        "tf_locked_up": d.step(
+            "tf with m20 = +1 ('gimbal locked up'): yaw 0, pitch −π/2",
+            sp.Matrix([sp.atan2(-m[0, 1], -m[0, 2]), -sp.pi / 2, 0]),
+        ),
+    }

@@ -38,7 +38,7 @@ def test_check_against_slide_13(euler):
 
 
 def test_results_have_the_documented_shapes(euler):
-    shapes = {name: value.shape for name, value in euler.results.items()}
+    shapes = {name: value.shape for name, value in euler.results.items() if value.is_Matrix}
     assert shapes == {
         "quaternion_tait_bryan": (4, 1),
         "quaternion_proper": (4, 1),
@@ -48,6 +48,10 @@ def test_results_have_the_documented_shapes(euler):
         "angles_tait_bryan_locked": (3, 1),
         "angles_proper": (3, 1),
         "angles_proper_locked": (3, 1),
+        "tf_pitch_solutions": (2, 1),
+        "tf_roll_yaw": (2, 1),
+        "tf_locked_down": (3, 1),
+        "tf_locked_up": (3, 1),
     }
 
 
@@ -109,6 +113,12 @@ def test_locked_branch_keeps_the_rotation(euler):
         original = np.asarray(matrix(0.3, pitch, -0.4), dtype=float)
         again = np.asarray(matrix(*np.ravel(locked(*original.ravel()))), dtype=float)
         assert np.allclose(original, again)
+
+
+def test_gimbal_tests_are_scalars(euler):
+    m = matrix_symbols()
+    assert euler.results["cos_tait_bryan"] == sp.sqrt(m[0, 0] ** 2 + m[1, 0] ** 2)
+    assert euler.results["sin_proper"] == sp.sqrt(m[0, 1] ** 2 + m[0, 2] ** 2)
 
 
 def test_permutation_matrix_relabels_axes():
