@@ -1,0 +1,105 @@
+"""Time batched operations for a group of contenders over the sizes asked for.
+
+Each (contender, operation, N) gives one :class:`Row`: median ns per element, or
+why there is no number. Results for N <= ``check_max_n`` are checked against plain
+NumPy first (quaternions up to sign), so a peer measured with the wrong component
+order shows up as ``wrong`` instead of as a fast number.
+
+>>> rows = measure("peers", ["numpy"], ["product"], [8], budget=0.01)  # doctest: +SKIP
+>>> rows[0].status
+'ok'
+"""
+
+from __future__ import annotations
+
+import sys
+import timeit
+from dataclasses import dataclass
+
+from cases import OPERATIONS, Inputs, make_inputs, max_error
+from peers import Contender, load, reference
+from timing import median_time
+
+TOLERANCE = 1e-9
+
+
+@dataclass(frozen=True)
+class Row:
+    contender: str
+    op: str
+    n: int
+    status: str  # ok | wrong | skipped | n/a | error
+    ns_per_element: float | None = None
+    samples: int = 0
+    loops: int = 0
+    detail: str = ""
+
+
+def _contenders(group: str, names: list[str]) -> tuple[list[Contender], list[Row]]:
+    """Load the group's contenders; a missing library becomes an ``error`` row later."""
+    if group.startswith("quatlearn"):
+        import ours
+
+        backend = group.partition(":")[2] or "default"
+        try:
+            return ours.contenders(backend), []
+        except Exception as problem:  # noqa: BLE001 - quatlearn absent or broken: report it
+            name = f"quatlearn[{backend}]"
+            return [], [Row(name, "*", 0, "error", detail=f"{type(problem).__name__}: {problem}")]
+    loaded, failed = [], []
+    for name in names:
+        try:
+            loaded.append(load(name))
+        except ImportError as problem:
+            failed.append(Row(name, "*", 0, "error", detail=f"not installed: {problem}"))
+    return loaded, failed
+
+
+def _measure_one(
+    contender: Contender, op: str, d: Inputs, want, budget: float, loop_max_n: int
+) -> Row:
+    base = {"contender": contender.name, "op": op, "n": d.n}
+    if op not in contender.cases:
+        return Row(**base, status="n/a", detail=contender.notes.get(op, "no such operation"))
+    if contender.python_loop and d.n > loop_max_n:
+        return Row(**base, status="skipped", detail=f"Python loop, run up to N={loop_max_n}")
+    try:
+        case = contender.cases[op](d)
+        result = case.call()
+        if want is not None:
+            error = max_error(OPERATIONS[op], case.common(result), want)
+            if not error <= TOLERANCE:
+                return Row(**base, status="wrong", detail=f"max error {error:.3g}")
+        del result
+        timing = median_time(timeit.Timer(case.call), budget)
+    except Exception as problem:  # noqa: BLE001 - a failing contender is a row, not a crash
+        return Row(**base, status="error", detail=f"{type(problem).__name__}: {problem}")
+    return Row(
+        **base,
+        status="ok",
+        ns_per_element=timing.seconds / d.n * 1e9,
+        samples=timing.samples,
+        loops=timing.loops,
+    )
+
+
+def measure(
+    group: str,
+    names: list[str],
+    ops: list[str],
+    sizes: list[int],
+    budget: float,
+    loop_max_n: int = 100_000,
+    check_max_n: int = 100_000,
+) -> list[Row]:
+    """Rows for every contender of ``group`` x ``ops`` x ``sizes``."""
+    contenders, rows = _contenders(group, names)
+    for n in sizes:
+        d = make_inputs(n)
+        for op in ops:
+            want = reference(op, d) if n <= check_max_n else None
+            for contender in contenders:
+                print(f"  {contender.name:<26} {op:<10} N={n:<9}", end="\r", file=sys.stderr)
+                rows.append(_measure_one(contender, op, d, want, budget, loop_max_n))
+        del d
+    return rows

@@ -1,0 +1,78 @@
+"""The machine a run measured: CPU, cores, memory, Python and library versions.
+
+Standard library only; the workers report numpy's and numba's own view (BLAS,
+SIMD, threading layer) with the bandwidth.
+
+>>> describe()["cores"] >= 1
+True
+"""
+
+from __future__ import annotations
+
+import os
+import platform
+from importlib import metadata
+
+DISTRIBUTIONS = (
+    "quatlearn",
+    "numpy",
+    "numba",
+    "llvmlite",
+    "scipy",
+    "numpy-quaternion",
+    "quaternionic",
+    "pyquaternion",
+    "transforms3d",
+    "intel-cmplr-lib-rt",
+)
+
+#: OpenBLAS variables set on some machines here; they slow a current numpy, so the
+#: runner removes both from its workers' environment (never from tests or CI)
+OPENBLAS_VARIABLES = ("OPENBLAS_CORETYPE", "OPENBLAS_L2_SIZE")
+
+
+def _cpu_model() -> str:
+    try:
+        with open("/proc/cpuinfo") as cpuinfo:
+            for line in cpuinfo:
+                if line.startswith("model name"):
+                    return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or platform.machine()
+
+
+def _memory_gib() -> float | None:
+    try:
+        with open("/proc/meminfo") as meminfo:
+            kib = int(meminfo.readline().split()[1])
+        return round(kib / 2**20, 1)
+    except (OSError, ValueError, IndexError):
+        return None
+
+
+def _version(name: str) -> str:
+    try:
+        return metadata.version(name)
+    except metadata.PackageNotFoundError:
+        return "not installed"
+
+
+def describe() -> dict:
+    """A JSON-ready description of this machine and the installed libraries."""
+    usable = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
+    return {
+        "cpu": _cpu_model(),
+        "cores": os.cpu_count(),
+        "usable_cores": usable,
+        "memory_gib": _memory_gib(),
+        "os": platform.platform(),
+        "python": platform.python_version(),
+        "versions": {name: _version(name) for name in DISTRIBUTIONS},
+        "openblas_environment": {name: os.environ.get(name) for name in OPENBLAS_VARIABLES},
+    }
+
+
+def worker_environment() -> dict[str, str]:
+    """This environment without the OpenBLAS overrides (see ``OPENBLAS_VARIABLES``)."""
+    return {k: v for k, v in os.environ.items() if k not in OPENBLAS_VARIABLES}

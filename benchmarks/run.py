@@ -1,0 +1,246 @@
+"""Benchmark quatlearn against its peers and this machine's memory bandwidth, in one run.
+
+    python benchmarks/run.py [--quick] [--out benchmarks/RESULTS.md] [--json FILE]
+
+Measures the STREAM triad bandwidth, then batched float64 operations for quatlearn
+(numba and numpy backends, with ``out=`` and allocating) and every peer, single
+quaternion calls, import time and the first batched call; writes a Markdown report
+and prints it, with PASS / MISS for each target of the issue. Each measurement runs
+in its own fresh process (``worker.py``), with OPENBLAS_CORETYPE / OPENBLAS_L2_SIZE
+removed from that process's environment. A full run takes a few minutes on 2 cores;
+``--quick`` stops at N = 1e6 and runs in well under a minute.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import shlex
+import subprocess
+import sys
+import tempfile
+import time
+from dataclasses import asdict, dataclass, replace
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE))
+
+import machine
+import startup
+from cases import OPERATIONS
+from peers import PEERS
+from report import render
+from scalar import LIBRARIES, SCALAR_OPS
+from targets import batched_targets, scalar_targets, startup_targets
+
+BACKENDS = ("numba", "numpy")
+
+
+@dataclass(frozen=True)
+class Profile:
+    sizes: tuple[int, ...]
+    budget: float  # seconds per (contender, op, N)
+    loop_max_n: int  # largest N for pure-Python loop peers
+    scalar_budget: float
+    startup_runs: int
+    bandwidth_n: int
+    bandwidth_repeats: int
+
+
+FULL = Profile((1, 10**3, 10**5, 10**6, 10**7), 1.5, 10**5, 0.2, 7, 20_000_000, 10)
+QUICK = Profile((1, 10**3, 10**5, 10**6), 0.1, 10**3, 0.03, 3, 20_000_000, 5)
+
+
+def _names(text: str, allowed) -> list[str]:
+    names = [] if text == "none" else [n.strip() for n in text.split(",") if n.strip()]
+    unknown = [n for n in names if n not in allowed]
+    if unknown:
+        raise argparse.ArgumentTypeError(f"unknown {unknown}; choose from {', '.join(allowed)}")
+    return names
+
+
+def parse_args(argv: list[str]) -> argparse.Namespace:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--quick", action="store_true", help="smaller sizes and budgets (< 1 min)")
+    p.add_argument("--out", type=Path, default=HERE / "RESULTS.md", help="Markdown report")
+    p.add_argument("--json", type=Path, help="also write the raw results as JSON")
+    p.add_argument(
+        "--sizes",
+        type=lambda s: tuple(int(float(x)) for x in s.split(",")),
+        help="comma-separated N, e.g. 1,1e3,1e7",
+    )
+    p.add_argument(
+        "--ops",
+        type=lambda s: _names(s, OPERATIONS),
+        default=list(OPERATIONS),
+        help="comma-separated operations",
+    )
+    p.add_argument(
+        "--peers",
+        type=lambda s: _names(s, PEERS),
+        default=list(PEERS),
+        help="comma-separated peers, or none",
+    )
+    p.add_argument(
+        "--backends",
+        type=lambda s: _names(s, BACKENDS),
+        default=list(BACKENDS),
+        help="quatlearn backends, or none",
+    )
+    p.add_argument("--budget", type=float, help="seconds per measurement")
+    p.add_argument("--startup-runs", type=int, help="fresh processes per start-up figure")
+    p.add_argument("--bandwidth-n", type=int, help="float64 elements per triad array")
+    p.add_argument(
+        "--no-numba-bandwidth",
+        action="store_true",
+        help="measure the triad with the NumPy fallback",
+    )
+    p.add_argument("--strict", action="store_true", help="exit 1 when a target is missed")
+    return p.parse_args(argv)
+
+
+def _profile(args: argparse.Namespace) -> Profile:
+    profile = QUICK if args.quick else FULL
+    overrides = {
+        "sizes": args.sizes,
+        "budget": args.budget,
+        "startup_runs": args.startup_runs,
+        "bandwidth_n": args.bandwidth_n,
+    }
+    return replace(profile, **{k: v for k, v in overrides.items() if v is not None})
+
+
+def _log(message: str, started: float) -> None:
+    print(f"[{time.perf_counter() - started:6.1f} s] {message}", file=sys.stderr, flush=True)
+
+
+def _worker(task: str, arguments: dict, env: dict[str, str]) -> dict:
+    """Run ``task`` in a fresh process; raise RuntimeError with its last error line."""
+    with tempfile.TemporaryDirectory() as scratch:
+        out = Path(scratch) / "result.json"
+        done = subprocess.run(
+            [sys.executable, str(HERE / "worker.py"), task, json.dumps(arguments), str(out)],
+            check=False,
+            env=env,
+            stderr=subprocess.PIPE,
+            text=True,
+        )
+        if done.returncode != 0 or not out.exists():
+            lines = done.stderr.strip().splitlines() or [f"exit code {done.returncode}"]
+            raise RuntimeError(f"{task} worker failed: {lines[-1]}")
+        return json.loads(out.read_text())
+
+
+def _error_row(contender: str, problem: Exception) -> dict:
+    return {
+        "contender": contender,
+        "op": "*",
+        "n": 0,
+        "status": "error",
+        "ns_per_element": None,
+        "samples": 0,
+        "loops": 0,
+        "detail": str(problem),
+    }
+
+
+def measure(args: argparse.Namespace, profile: Profile, started: float) -> dict:
+    """Every measurement of one run, as a JSON-ready dict (``render`` formats it)."""
+    env = machine.worker_environment()
+    results = {"machine": machine.describe(), "sizes": list(profile.sizes), "ops": args.ops}
+
+    _log("memory bandwidth (STREAM triad)", started)
+    results["bandwidth"] = _worker(
+        "bandwidth",
+        {
+            "n": profile.bandwidth_n,
+            "repeats": profile.bandwidth_repeats,
+            "use_numba": not args.no_numba_bandwidth,
+        },
+        env,
+    )
+
+    groups = [("peers", env)] if args.peers else []
+    groups += [(f"quatlearn:{b}", {**env, "QUATLEARN_BACKEND": b}) for b in args.backends]
+    results["batched"], results["numba_loaded"] = [], {}
+    for group, group_env in groups:
+        _log(f"batched: {group}", started)
+        try:
+            done = _worker(
+                "batched",
+                {
+                    "group": group,
+                    "names": args.peers,
+                    "ops": args.ops,
+                    "sizes": list(profile.sizes),
+                    "budget": profile.budget,
+                    "loop_max_n": profile.loop_max_n,
+                },
+                group_env,
+            )
+        except RuntimeError as problem:
+            results["batched"].append(_error_row(group, problem))
+            continue
+        results["batched"] += done["rows"]
+        results["numba_loaded"][group] = done["numba_loaded"]
+
+    _log("one quaternion per call", started)
+    libraries = [name for name in LIBRARIES if name == "quatlearn.scalar" or name in args.peers]
+    results["scalar"] = _worker(
+        "scalar",
+        {"libraries": libraries, "ops": list(SCALAR_OPS), "budget": profile.scalar_budget},
+        env,
+    )["rows"]
+
+    _log("start-up: import time and first batched call", started)
+    try:
+        results["imports"] = asdict(startup.imports(profile.startup_runs, env))
+    except (RuntimeError, subprocess.TimeoutExpired) as problem:
+        results["imports"] = {"error": f"import quatlearn failed: {problem}"}
+    backend = (args.backends or ["numba"])[0]
+    try:
+        results["first_call"] = asdict(startup.first_call(profile.startup_runs, env, backend))
+    except (RuntimeError, subprocess.TimeoutExpired) as problem:
+        results["first_call"] = {"error": f"first call failed: {problem}"}
+    return results
+
+
+def check_targets(results: dict) -> list[dict]:
+    gb = results["bandwidth"]["gb_per_s"]
+    found = (
+        batched_targets(results["batched"], gb, [p for p in PEERS])
+        + scalar_targets(results["scalar"])
+        + startup_targets(results["imports"], results["first_call"])
+    )
+    return [asdict(t) for t in found]
+
+
+def main(argv: list[str] | None = None) -> int:
+    argv = sys.argv[1:] if argv is None else argv
+    args = parse_args(argv)
+    profile = _profile(args)
+    started = time.perf_counter()
+    results = measure(args, profile, started)
+    results["targets"] = check_targets(results)
+    results["mode"] = "quick" if args.quick else "full"
+    if args.sizes or args.budget or args.ops != list(OPERATIONS):
+        results["mode"] += ", customised"
+    results["command"] = shlex.join(["python", "benchmarks/run.py", *argv])
+    results["elapsed_s"] = time.perf_counter() - started
+
+    text = render(results)
+    args.out.parent.mkdir(parents=True, exist_ok=True)
+    args.out.write_text(text)
+    if args.json:
+        args.json.write_text(json.dumps(results, indent=1))
+    print(text)
+    _log(f"wrote {args.out}", started)
+    for t in results["targets"]:
+        print(f"{t['status']:<5} {t['name']}: {t['measured']} (goal {t['goal']})")
+    missed = any(t["status"] == "MISS" for t in results["targets"])
+    return 1 if args.strict and missed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,186 @@
+"""The performance targets of the numeric-code issue, checked against one run's results.
+
+Each target gives PASS or MISS with the numbers behind it, or ``n/a`` when the run
+did not measure what it needs (quatlearn missing, a quick run without N = 1e7 uses
+its largest N and says so). Targets are about the default (numba) backend.
+
+>>> limit_ns("product", gb_per_s=32.0)     # 96 bytes at 32 GB/s
+3.0
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from cases import OPERATIONS, size_label
+
+BIG_N = 10_000_000
+SMALL_N = 1_000
+OUT_RATIO, ALLOCATING_RATIO = 1.5, 2.5
+RPY_SPEEDUP = 5.0
+SCALAR_NS = 1000.0
+IMPORT_MS = 50.0
+FIRST_CALL_S = 0.7
+SCALAR_PEERS = ("transforms3d", "pyquaternion", "scipy")
+DEFAULT_BACKEND = "numba"
+
+
+@dataclass(frozen=True)
+class Target:
+    name: str
+    goal: str
+    measured: str
+    status: str  # PASS | MISS | n/a
+
+
+def limit_ns(op: str, gb_per_s: float) -> float:
+    """The bandwidth limit of ``op`` in ns per element."""
+    return OPERATIONS[op].bytes_per_element / gb_per_s
+
+
+def _status(ok: bool) -> str:
+    return "PASS" if ok else "MISS"
+
+
+class _Batched:
+    """ns/element lookups over the batched rows."""
+
+    def __init__(self, rows: list[dict]):
+        self._ns = {
+            (r["contender"], r["op"], r["n"]): r["ns_per_element"]
+            for r in rows
+            if r["status"] == "ok"
+        }
+        self.sizes = sorted({r["n"] for r in rows if r["n"] > 0})
+
+    def get(self, contender: str, op: str, n: int) -> float | None:
+        return self._ns.get((contender, op, n))
+
+    def fastest_peer(self, op: str, n: int, peers: list[str]) -> tuple[str, float] | None:
+        found = [(self.get(p, op, n), p) for p in peers if self.get(p, op, n) is not None]
+        return (min(found)[1], min(found)[0]) if found else None
+
+
+def _fmt(ns: float | None) -> str:
+    return "—" if ns is None else f"{ns:.3g} ns"
+
+
+def batched_targets(rows: list[dict], gb_per_s: float, peers: list[str]) -> list[Target]:
+    """Bandwidth ratios at N = 1e7, from_rpy speed-up, and the N = 1e3 product."""
+    b = _Batched(rows)
+    out, allocating = f"quatlearn[{DEFAULT_BACKEND}] out=", f"quatlearn[{DEFAULT_BACKEND}]"
+    big = BIG_N if BIG_N in b.sizes else (max(b.sizes) if b.sizes else BIG_N)
+    at = f"N={size_label(big)}" + ("" if big == BIG_N else " (no 1e7 in this run: indicative)")
+    targets = []
+    for op in ("product", "rotate", "to_matrix"):
+        limit = limit_ns(op, gb_per_s)
+        for name, bound in ((out, OUT_RATIO), (allocating, ALLOCATING_RATIO)):
+            ns = b.get(name, op, big)
+            goal = f"≤ {bound}× bandwidth limit"
+            title = f"{op} {at}, {'out=' if name == out else 'allocating'}"
+            if ns is None:
+                targets.append(Target(title, goal, "not measured", "n/a"))
+                continue
+            ratio = ns / limit
+            targets.append(
+                Target(
+                    title,
+                    goal,
+                    f"{ratio:.2f}× ({_fmt(ns)}; limit {limit:.3g} ns)",
+                    _status(ratio <= bound),
+                )
+            )
+    peer = b.fastest_peer("from_rpy", big, peers)
+    ns = b.get(allocating, "from_rpy", big)
+    goal = f"≥ {RPY_SPEEDUP:g}× faster than the fastest peer"
+    if peer is None or ns is None:
+        targets.append(Target(f"from_rpy {at}", goal, "not measured", "n/a"))
+    else:
+        speedup = peer[1] / ns
+        targets.append(
+            Target(
+                f"from_rpy {at}, allocating",
+                goal,
+                f"{speedup:.2f}× ({_fmt(ns)} vs {peer[0]} {_fmt(peer[1])})",
+                _status(speedup >= RPY_SPEEDUP),
+            )
+        )
+    reference = b.get("numpy-quaternion", "product", SMALL_N)
+    for name in (allocating, out):
+        ns = b.get(name, "product", SMALL_N)
+        title = f"product N=1e3, {'out=' if name == out else 'allocating'}"
+        goal = "≤ numpy-quaternion's product (≈2.6 ns/element in the issue)"
+        if ns is None or reference is None:
+            targets.append(Target(title, goal, "not measured", "n/a"))
+        else:
+            targets.append(
+                Target(
+                    title,
+                    goal,
+                    f"{_fmt(ns)} vs numpy-quaternion {_fmt(reference)}",
+                    _status(ns <= reference),
+                )
+            )
+    return targets
+
+
+def scalar_targets(rows: list[dict]) -> list[Target]:
+    """quatlearn.scalar product, rotate, from_rpy: under 1 µs and faster than the peers."""
+    ns = {(r["library"], r["op"]): r["ns_per_call"] for r in rows if r["status"] == "ok"}
+    targets = []
+    for op in ("product", "rotate", "from_rpy"):
+        goal = f"< {SCALAR_NS:g} ns and faster than {', '.join(SCALAR_PEERS)}"
+        ours = ns.get(("quatlearn.scalar", op))
+        peers = {p: ns.get((p, op)) for p in SCALAR_PEERS}
+        if ours is None:
+            targets.append(Target(f"scalar {op}", goal, "not measured", "n/a"))
+            continue
+        measured = f"{ours:.0f} ns; " + ", ".join(
+            f"{p} {'—' if t is None else f'{t:.0f}'}" for p, t in peers.items()
+        )
+        ok = ours < SCALAR_NS and all(t is None or ours < t for t in peers.values())
+        targets.append(Target(f"scalar {op}", goal, measured, _status(ok)))
+    return targets
+
+
+def startup_targets(imports: dict, first_call: dict) -> list[Target]:
+    """import quatlearn over import numpy, what it imports, and the first batched call."""
+    targets = []
+    goal = f"≤ {IMPORT_MS:g} ms on top of import numpy"
+    if "error" in imports:
+        targets.append(Target("import quatlearn", goal, imports["error"], "n/a"))
+        targets.append(
+            Target(
+                "import quatlearn loads neither sympy nor numba", "neither", imports["error"], "n/a"
+            )
+        )
+    else:
+        extra = imports["quatlearn_extra_ms"]
+        targets.append(
+            Target(
+                "import quatlearn",
+                goal,
+                f"{extra:.1f} ms (numpy itself {imports['numpy_ms']:.1f} ms)",
+                _status(extra <= IMPORT_MS),
+            )
+        )
+        loaded = [m for m in ("sympy", "numba") if imports[f"loads_{m}"]]
+        targets.append(
+            Target(
+                "import quatlearn loads neither sympy nor numba",
+                "neither",
+                ", ".join(loaded) or "neither",
+                _status(not loaded),
+            )
+        )
+    goal = f"< {FIRST_CALL_S:g} s, warm numba cache"
+    if "error" in first_call:
+        targets.append(Target("first batched call", goal, first_call["error"], "n/a"))
+    else:
+        seconds = first_call["seconds"]["multiply N=1e3"]
+        backend = first_call["backend"]
+        status = _status(seconds < FIRST_CALL_S) if backend == DEFAULT_BACKEND else "n/a"
+        targets.append(
+            Target(f"first batched call ({backend} backend)", goal, f"{seconds:.3f} s", status)
+        )
+    return targets
