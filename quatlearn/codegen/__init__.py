@@ -30,6 +30,8 @@ TARGETS: dict[str, ModuleType] = {"python": python, "numpy": numpy, "numba": num
 #: where the committed generated files live
 GENERATED = Path(__file__).resolve().parent.parent / "_generated"
 MANIFEST = "manifest.json"
+#: files whose text may change with sympy as long as their numbers do not
+NUMERIC_FILES = {python.FILENAME, numpy.FILENAME, numba.FILENAME}
 
 
 def generate(targets: list[str] | None = None) -> dict[str, str]:
@@ -52,6 +54,7 @@ def _manifest(files: dict[str, str]) -> str:
 
 TARGETS_BY_FILE = {
     python.FILENAME: "python",
+    python.SIGNATURES: "python",
     numpy.FILENAME: "numpy",
     numba.FILENAME: "numba",
     c99.FILENAME: "c",
@@ -99,7 +102,7 @@ def check(directory: Path = GENERATED) -> list[Drift]:
         committed = path.read_text(encoding="utf-8") if path.exists() else ""
         if committed == text:
             continue
-        if recorded != sympy.__version__ and name != c99.FILENAME and committed:
+        if recorded != sympy.__version__ and name in NUMERIC_FILES and committed:
             if _numerically_equal(committed, text, TARGETS_BY_FILE[name]):
                 continue
         diff = "".join(

@@ -15,6 +15,7 @@ from ._kernel import Kernel, kernels
 from ._printing import SquaresAsProducts
 
 FILENAME = "scalar.py"
+SIGNATURES = "signatures.py"
 
 
 class ScalarPrinter(SquaresAsProducts, PythonCodePrinter):
@@ -83,4 +84,19 @@ def emit() -> dict[str, str]:
         + "\n\n\n"
         + "\n\n".join(functions)
     )
-    return {FILENAME: text}
+    return {FILENAME: text, SIGNATURES: emit_signatures()}
+
+
+def emit_signatures() -> str:
+    """Argument and output shapes of every generated function, for the batched wrappers."""
+    rows = []
+    for k in kernels():
+        arguments = ", ".join(
+            f"({a.name!r}, {a.size})" for a in k.spec.arguments
+        )
+        rows.append(f"    {k.name!r}: (({arguments},), {k.spec.output_shape!r}),")
+    return (
+        header("python")
+        + '"""name -> ((argument, components (0 = scalar)), ...), output shape)."""\n\n'
+        + "SIGNATURES = {\n" + "\n".join(rows) + "\n}\n"
+    )

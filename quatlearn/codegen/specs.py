@@ -122,11 +122,11 @@ def specs() -> tuple[FunctionSpec, ...]:
             "q_z(yaw) q_y(pitch) q_x(roll) (slide 13).",
         ),
         FunctionSpec(
-            "to_rpy_regular", "quaternion-to-rpy", "rpy_robust", (q,),
-            "(roll, pitch, yaw) from the half-angle sums (away from gimbal lock).",
+            "to_rpy_regular", "rpy-half-angles", "rpy", (q,),
+            "(roll, pitch, yaw) from the half-angle sums roll ± yaw; any non-zero q.",
         ),
         FunctionSpec(
-            "lock_terms", "quaternion-to-rpy", "lock_terms", (q,),
+            "lock_terms", "rpy-half-angles", "lock_terms", (q,),
             "((w−y)² + (x+z)², (w+y)² + (x−z)²)/‖q‖²: 1 ∓ sin(pitch); 0 at gimbal lock.",
         ),
         FunctionSpec(
@@ -136,6 +136,15 @@ def specs() -> tuple[FunctionSpec, ...]:
         FunctionSpec(
             "gimbal_south", "quaternion-to-rpy", "gimbal_south", (q,),
             "(roll, −π/2, 0) at pitch = −90°.",
+        ),
+        FunctionSpec(
+            "orthogonality_residual", "matrix-to-quaternion", "orthogonality_residual",
+            (matrix,), "mᵀm − I, row-major (zero for a rotation).",
+        ),
+        FunctionSpec("determinant", "matrix-to-quaternion", "determinant", (matrix,), "det m."),
+        FunctionSpec(
+            "four_squares", "matrix-to-quaternion", "four_squares", (matrix,),
+            "(4w², 4x², 4y², 4z²) of the rotation m: Shepperd's branch is the largest.",
         ),
         *(
             FunctionSpec(
@@ -153,9 +162,15 @@ def specs() -> tuple[FunctionSpec, ...]:
             "v/‖v‖ (v ≠ 0).",
         ),
         FunctionSpec("dot", "slerp", "cos_omega", (q0, q1), "q0 · q1."),
+        FunctionSpec("slerp_angle", "slerp", "omega", (q0, q1), "Ω = acos(q0 · q1), unit q0, q1."),
         FunctionSpec(
             "slerp_formula", "slerp", "slerp",
-            (q0, q1, _scalar("t", t, "fraction"), _scalar("omega", omega, "angle, radians")),
+            (q0, q1, _scalar("fraction", t, "t in [0, 1]"), _scalar("omega", omega, "angle, radians")),
             "(sin((1−t)Ω) q0 + sin(tΩ) q1)/sin Ω (Ω ≠ 0).",
+        ),
+        FunctionSpec(
+            "slerp_small_angle", "slerp", "small_angle",
+            (q0, q1, _scalar("fraction", t, "t in [0, 1]")),
+            "The Ω → 0 limit of the slerp formula: (1 − t) q0 + t q1.",
         ),
     )

@@ -33,6 +33,7 @@ _REGISTRY: dict[str, tuple[str, str]] = {
     "rotation-matrix": ("rotation", "derive_rotation_matrix"),
     "rpy-to-quaternion": ("rpy", "derive_rpy_to_quaternion"),
     "quaternion-to-rpy": ("rpy", "derive_quaternion_to_rpy"),
+    "rpy-half-angles": ("half_angles", "derive_rpy_half_angles"),
     "euler-angles": ("euler", "derive_euler_angles"),
     "matrix-to-quaternion": ("rotation", "derive_matrix_to_quaternion"),
     "normalize": ("beyond", "derive_normalize"),

@@ -267,11 +267,38 @@ def derive_slerp() -> Derivation:
         (q0.T * (-q1))[0],
         -cos_omega,
     )
-    d.claim(
-        "small angles: as Ω → 0, q(t) tends to the straight line (1 − t) q0 + t q1 "
-        "(numeric code switches to it, then normalises)",
-        slerp.applyfunc(lambda e: sp.Limit(e, omega, 0)),
-        (1 - t) * q0 + t * q1,
-        simplify=_evaluated,
+    small_angle = d.step(
+        "small angles: as Ω → 0, sin Ω in the denominator loses precision; take the limit",
+        slerp.applyfunc(lambda e: sp.simplify(sp.limit(e, omega, 0))),
     )
-    return d.conclude("slerp", {"slerp": slerp, "cos_omega": cos_omega})
+    d.claim(
+        "it is the straight line (1 − t) q0 + t q1 (numeric code switches to it, then normalises)",
+        small_angle,
+        (1 - t) * q0 + t * q1,
+    )
+    chord, sum_ = norm_squared(q0 - q1), norm_squared(q0 + q1)
+    d.claim(
+        "‖q0 − q1‖² = ‖q0‖² + ‖q1‖² − 2 q0 · q1", chord,
+        norm_squared(q0) + norm_squared(q1) - 2 * cos_omega,
+    )
+    d.claim(
+        "so for unit inputs ‖q0 − q1‖² = 2 − 2 cos Ω = 4 sin²(Ω/2) and ‖q0 + q1‖² = 4 cos²(Ω/2)",
+        sp.Matrix([2 - 2 * sp.cos(omega), 2 + 2 * sp.cos(omega)]),
+        sp.Matrix([4 * sp.sin(omega / 2) ** 2, 4 * sp.cos(omega / 2) ** 2]),
+    )
+    angle = d.step(
+        "hence Ω = 2 atan2(‖q0 − q1‖, ‖q0 + q1‖) in [0, π]: unlike acos(q0 · q1) it never "
+        "leaves its domain when rounding pushes the dot product past 1, and it keeps full "
+        "precision at small Ω",
+        2 * sp.atan2(sp.sqrt(chord), sp.sqrt(sum_)),
+    )
+    d.claim(
+        "check at exact unit quaternions: cos Ω equals the dot product to 50 digits",
+        sp.cos(angle.subs(at_ends)).evalf(50),
+        cos_omega.subs(at_ends).evalf(50),
+        simplify=_negligible,
+    )
+    return d.conclude(
+        "slerp",
+        {"slerp": slerp, "cos_omega": cos_omega, "omega": angle, "small_angle": small_angle},
+    )

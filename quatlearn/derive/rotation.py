@@ -353,11 +353,27 @@ def derive_matrix_to_quaternion() -> Derivation:
         "divides by w, which is 0 at every 180° turn and tiny near one",
         sp.Ge(4 * sp.Max(*(c**2 for c in q)), 1),
     )
+    four_squares = d.step(
+        "choose the branch: the largest of 4w², 4x², 4y², 4z², read off the matrix",
+        sp.Matrix([diagonal[c] for c in _COMPONENTS]),
+    )
+    residual = d.step(
+        "only a rotation has a quaternion: mᵀm − I must vanish (numeric code tests it "
+        "within a tolerance before choosing a branch)",
+        (m.T * m - sp.eye(3)).applyfunc(sp.expand),
+    )
+    determinant = d.step("and det m must be 1 (det m = −1 is a reflection)", m.det())
+    d.claim("R(q) passes both tests for a unit q: mᵀm − I = 0",
+            residual.subs(of_q), sp.zeros(3, 3), simplify=unit)
+    d.claim("and det R(q) = 1", determinant.subs(of_q), 1, simplify=unit)
     branch_matrix = sp.Matrix.hstack(*(branches[c] for c in _COMPONENTS))
     return d.conclude(
         "branches",
         {
             "branches": branch_matrix,
             **{f"branch_{c}": branches[c] for c in _COMPONENTS},
+            "four_squares": four_squares,
+            "orthogonality_residual": residual,
+            "determinant": determinant,
         },
     )

@@ -1,0 +1,62 @@
+"""Which generated batched kernels run: Numba's fused loops (default) or NumPy's.
+
+``QUATLEARN_BACKEND=numpy|numba`` chooses; without it, numba is used when it imports
+and NumPy otherwise. Numba is imported and each kernel compiled on first use, never
+at ``import quatlearn``. Compiled kernels are cached on disk (``cache=True``): next to
+the generated source when that is writable, else in numba's user cache directory;
+where neither is writable the kernel is compiled without a cache instead of failing.
+
+Batches of at least :data:`PARALLEL_THRESHOLD` rows use the ``prange`` kernels; smaller
+ones the serial kernels, whose call overhead is lower.
+"""
+
+from __future__ import annotations
+
+import os
+from functools import lru_cache
+from types import ModuleType
+
+#: rows from which the parallel kernels pay for their thread start-up (measured in benchmarks/)
+PARALLEL_THRESHOLD = 20_000
+ENVIRONMENT_VARIABLE = "QUATLEARN_BACKEND"
+BACKENDS = ("numba", "numpy")
+
+
+@lru_cache(maxsize=1)
+def name() -> str:
+    """The active backend: ``"numba"`` or ``"numpy"``."""
+    chosen = os.environ.get(ENVIRONMENT_VARIABLE, "").strip().lower()
+    if chosen and chosen not in BACKENDS:
+        raise ValueError(
+            f"{ENVIRONMENT_VARIABLE} must be one of {', '.join(BACKENDS)}; got {chosen!r}"
+        )
+    if chosen == "numpy":
+        return "numpy"
+    try:
+        import numba  # noqa: F401
+    except ImportError:
+        if chosen == "numba":
+            raise
+        return "numpy"
+    return "numba"
+
+
+@lru_cache(maxsize=1)
+def numpy_kernels() -> ModuleType:
+    from ._generated import batched_numpy
+
+    return batched_numpy
+
+
+@lru_cache(maxsize=None)
+def numba_kernel(function: str, parallel: bool):
+    """The compiled Numba kernel ``<function>_serial`` or ``<function>_parallel``."""
+    import numba
+
+    from ._generated import batched_numba
+
+    source = getattr(batched_numba, f"{function}_{'parallel' if parallel else 'serial'}")
+    try:
+        return numba.njit(cache=True, parallel=parallel)(source)
+    except RuntimeError:  # numba found no writable cache directory
+        return numba.njit(cache=False, parallel=parallel)(source)

@@ -1,0 +1,67 @@
+"""``quatlearn codegen [--check] [--target T --out DIR] [--report]``.
+
+Regenerates ``quatlearn/_generated/`` from the derivations; ``--check`` compares in memory,
+prints a unified diff and exits 1 on drift; ``--target c --out DIR`` writes ``quatlearn.h``
+(or another target's files) for your own project; ``--report`` prints operation counts.
+"""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+from rich.console import Console
+from rich.table import Table
+
+from .. import codegen
+from ..codegen._kernel import kernels, operation_report
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    parser = subparsers.add_parser("codegen", help="Generate numeric code from the derivations.")
+    parser.add_argument("--check", action="store_true", help="fail with a diff on drift")
+    parser.add_argument("--target", choices=sorted(codegen.TARGETS), help="only this target")
+    parser.add_argument("--out", type=Path, metavar="DIR", help="write into DIR instead")
+    parser.add_argument("--report", action="store_true", help="operation counts per function")
+    parser.set_defaults(func=run)
+
+
+def _report(console: Console) -> None:
+    table = Table(title="operations per function: before CSE → after CSE")
+    for column in ("function", "derivation", "multiplications", "additions", "calls"):
+        table.add_column(column, justify="left" if column in ("function", "derivation") else "right")
+    for k in kernels():
+        before, after = operation_report(k)
+        table.add_row(
+            k.name, k.spec.derivation,
+            f"{before.multiplications} → {after.multiplications}",
+            f"{before.additions} → {after.additions}",
+            f"{before.calls} → {after.calls}",
+        )
+    console.print(table)
+
+
+def run(args: argparse.Namespace) -> int:
+    console = Console(soft_wrap=True)
+    if args.report:
+        _report(console)
+        return 0
+    if args.check:
+        if args.target or args.out:
+            Console(stderr=True).print("[red]error:[/] --check compares the committed files; drop --target/--out")
+            return 2
+        drifts = codegen.check()
+        for drift in drifts:
+            console.print(drift.diff, markup=False, highlight=False)
+        if drifts:
+            names = ", ".join(d.filename for d in drifts)
+            console.print(f"[red]✗ generated code drifted from the derivations:[/] {names}\n"
+                          "  fix: run `quatlearn codegen` and commit quatlearn/_generated/")
+            return 1
+        console.print("[green]✓ quatlearn/_generated/ matches the derivations[/]")
+        return 0
+    targets = [args.target] if args.target else None
+    written = codegen.write(args.out or codegen.GENERATED, targets)
+    for path in written:
+        console.print(f"wrote {path}")
+    return 0

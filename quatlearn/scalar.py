@@ -1,0 +1,122 @@
+"""The one-quaternion API: plain floats and tuples, the fastest path for a single value.
+
+Same names and conventions as the batched API (``quatlearn.numeric``): ``(w, x, y, z)``,
+Hamilton product, active rotation, ``q = q_z(yaw) q_y(pitch) q_x(roll)``, radians.
+Results are tuples (``to_matrix`` gives three row tuples). The formulas are the
+generated ones in ``quatlearn/_generated/scalar.py``; this module adds the control flow
+(branch choice, gimbal lock, zero checks) and nothing else.
+
+>>> multiply((0, 1, 0, 0), (0, 0, 1, 0))           # i j = k
+(0, 0, 0, 1)
+>>> inverse((2.0, 0.0, 0.0, 0.0))
+(0.5, 0.0, 0.0, 0.0)
+"""
+
+from __future__ import annotations
+
+import math
+
+from . import tolerances
+from ._generated import scalar as _formulas
+from ._generated.scalar import (
+    conjugate,
+    from_axis_angle,
+    from_rpy,
+    inverse,
+    multiply,
+    norm,
+    normalize,
+    rotate,
+    to_matrix,
+)
+
+__all__ = [
+    "multiply", "conjugate", "norm", "normalize", "inverse", "canonical", "identity",
+    "from_axis_angle", "to_axis_angle", "rotate", "to_matrix", "from_matrix",
+    "from_rpy", "to_rpy", "slerp",
+]
+
+
+def identity() -> tuple[float, float, float, float]:
+    """The identity rotation ``(1, 0, 0, 0)``."""
+    return (1.0, 0.0, 0.0, 0.0)
+
+
+def canonical(q) -> tuple:
+    """The sign of ``q`` with ``w > 0`` (where ``w = 0``, the first non-zero component > 0)."""
+    first = next((c for c in q if c != 0), 0)
+    return tuple(-c for c in q) if first < 0 else tuple(q)
+
+
+def to_axis_angle(q) -> tuple[tuple[float, float, float], float]:
+    """``(axis, angle)``: a unit axis and an angle in [0, π]; the identity gives ((1, 0, 0), 0)."""
+    q = canonical(q)
+    angle = _formulas.rotation_angle(q)
+    if not any(q[1:]):
+        return (1.0, 0.0, 0.0), angle
+    return _formulas.rotation_axis(q), angle
+
+
+def from_matrix(m) -> tuple[float, float, float, float]:
+    """Unit quaternion (canonical sign) of a rotation matrix, by Shepperd's method.
+
+    ``m`` is three rows of three numbers; it must be a rotation within
+    ``tolerances.ROTATION_TOLERANCE`` (see ``quatlearn.numeric.from_matrix``).
+    """
+    residual = _formulas.orthogonality_residual(m)
+    worst = max(abs(c) for row in residual for c in row)
+    determinant = _formulas.determinant(m)
+    if not (worst <= tolerances.ROTATION_TOLERANCE) or not (
+        abs(determinant - 1) <= tolerances.ROTATION_TOLERANCE
+    ):
+        raise ValueError(
+            "from_matrix(): m must be a rotation matrix (mᵀm = I and det m = 1 within "
+            f"{tolerances.ROTATION_TOLERANCE:g}); got {m!r}"
+        )
+    squares = _formulas.four_squares(m)
+    largest = max(range(4), key=squares.__getitem__)
+    branch = (
+        _formulas.from_matrix_w,
+        _formulas.from_matrix_x,
+        _formulas.from_matrix_y,
+        _formulas.from_matrix_z,
+    )[largest]
+    return canonical(branch(m))
+
+
+def _wrap(angle: float) -> float:
+    """The same turn in (−π, π]."""
+    if angle > math.pi:
+        return angle - 2 * math.pi
+    if angle <= -math.pi:
+        return angle + 2 * math.pi
+    return angle
+
+
+def to_rpy(q) -> tuple[float, float, float]:
+    """``(roll, pitch, yaw)`` with ``from_rpy(*to_rpy(q))`` the same rotation as ``q``.
+
+    Accurate up to gimbal lock; at pitch = ±90° yaw is 0 and roll takes the whole turn.
+    """
+    north, south = _formulas.lock_terms(q)
+    if north < tolerances.GIMBAL_TOLERANCE:
+        roll, pitch, yaw = _formulas.gimbal_north(q)
+    elif south < tolerances.GIMBAL_TOLERANCE:
+        roll, pitch, yaw = _formulas.gimbal_south(q)
+    else:
+        roll, pitch, yaw = _formulas.to_rpy_regular(q)
+    return _wrap(roll), pitch, _wrap(yaw)
+
+
+def slerp(q0, q1, t: float) -> tuple[float, float, float, float]:
+    """Shortest-path spherical interpolation from ``q0`` (t = 0) to ``q1`` (t = 1).
+
+    Inputs are normalised; ``−q1`` is used where ``q0 · q1 < 0``.
+    """
+    q0, q1 = normalize(q0), normalize(q1)
+    if _formulas.dot(q0, q1) < 0:
+        q1 = tuple(-c for c in q1)
+    omega = _formulas.slerp_angle(q0, q1)
+    if omega < tolerances.SLERP_LINEAR_BELOW:
+        return normalize(_formulas.slerp_small_angle(q0, q1, t))
+    return _formulas.slerp_formula(q0, q1, t, omega)
