@@ -278,7 +278,8 @@ def derive_slerp() -> Derivation:
     )
     chord, sum_ = norm_squared(q0 - q1), norm_squared(q0 + q1)
     d.claim(
-        "‖q0 − q1‖² = ‖q0‖² + ‖q1‖² − 2 q0 · q1", chord,
+        "‖q0 − q1‖² = ‖q0‖² + ‖q1‖² − 2 q0 · q1",
+        chord,
         norm_squared(q0) + norm_squared(q1) - 2 * cos_omega,
     )
     d.claim(

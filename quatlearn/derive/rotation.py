@@ -363,8 +363,12 @@ def derive_matrix_to_quaternion() -> Derivation:
         (m.T * m - sp.eye(3)).applyfunc(sp.expand),
     )
     determinant = d.step("and det m must be 1 (det m = −1 is a reflection)", m.det())
-    d.claim("R(q) passes both tests for a unit q: mᵀm − I = 0",
-            residual.subs(of_q), sp.zeros(3, 3), simplify=unit)
+    d.claim(
+        "R(q) passes both tests for a unit q: mᵀm − I = 0",
+        residual.subs(of_q),
+        sp.zeros(3, 3),
+        simplify=unit,
+    )
     d.claim("and det R(q) = 1", determinant.subs(of_q), 1, simplify=unit)
     branch_matrix = sp.Matrix.hstack(*(branches[c] for c in _COMPONENTS))
     return d.conclude(
