@@ -1,0 +1,85 @@
+"""ROS tf in Python, with tf's names and tf's numbers (slides 14–20).
+
+Slide code carries over line by line::
+
+    >>> from quatlearn import tf
+    >>> from math import pi as M_PI
+    >>> transform = tf.Transform()
+    >>> transform.setOrigin(tf.Vector3(1, 0, 0))
+    >>> transform.setRotation(tf.Quaternion(0, 0, 0, 1))
+    >>> transform.setRotation(tf.createQuaternionFromYaw(M_PI / 2))
+    >>> (transform * tf.Vector3(1, 0, 0)).y()
+    1.0
+
+Conventions, as in tf (``tf/include/tf/LinearMath/`` and ``transform_datatypes.h``):
+
+- **x first**: ``Quaternion(x, y, z, w)``; the core ``quatlearn`` API is w-first.
+- Hamilton product, active rotations: ``Transform * Vector3`` rotates, then translates.
+- ``setRPY(roll, pitch, yaw)``: roll about x, pitch about y, yaw about z, fixed axes —
+  ``q = q_z(yaw) q_y(pitch) q_x(roll)``, slide 13's formula. ``getRPY`` returns
+  ``(roll, pitch, yaw)`` and takes tf's gimbal branch only when ``|m20| = 1`` exactly.
+- ``Quaternion.inverse()`` is the conjugate (tf assumes unit quaternions);
+  ``Matrix3x3(q)`` and ``Transform.setRotation(q)`` divide by ``q.length2()``, so any
+  non-zero ``q`` is an exact rotation there.
+- ``slerp`` takes the shortest path, as tf's does.
+- A no-argument ``Quaternion()``, ``Matrix3x3()`` or ``Transform()`` is the identity
+  (tf leaves them uninitialised).
+
+:mod:`quatlearn.tf.transformations` holds ROS's Python ``tf.transformations`` functions.
+"""
+
+from __future__ import annotations
+
+from ._datatypes import (
+    QUATERNION_TOLERANCE,
+    createIdentityQuaternion,
+    createQuaternionFromRPY,
+    createQuaternionFromYaw,
+    createQuaternionMsgFromRollPitchYaw,
+    createQuaternionMsgFromRPY,
+    createQuaternionMsgFromYaw,
+    getYaw,
+    pointMsgToTF,
+    pointTFToMsg,
+    poseMsgToTF,
+    poseTFToMsg,
+    quaternionMsgToTF,
+    quaternionTFToMsg,
+    transformMsgToTF,
+    transformTFToMsg,
+    vector3MsgToTF,
+    vector3TFToMsg,
+)
+from ._linearmath import Matrix3x3, Quaternion, Transform, Vector3, quatRotate
+
+#: tf's aliases (``tf::Point`` is a Vector3, ``tf::Pose`` a Transform)
+Point = Vector3
+Pose = Transform
+
+__all__ = [
+    "Vector3",
+    "Quaternion",
+    "Matrix3x3",
+    "Transform",
+    "Point",
+    "Pose",
+    "quatRotate",
+    "QUATERNION_TOLERANCE",
+    "createQuaternionFromYaw",
+    "createQuaternionFromRPY",
+    "createIdentityQuaternion",
+    "createQuaternionMsgFromYaw",
+    "createQuaternionMsgFromRollPitchYaw",
+    "createQuaternionMsgFromRPY",
+    "getYaw",
+    "quaternionMsgToTF",
+    "quaternionTFToMsg",
+    "pointMsgToTF",
+    "pointTFToMsg",
+    "vector3MsgToTF",
+    "vector3TFToMsg",
+    "poseMsgToTF",
+    "poseTFToMsg",
+    "transformMsgToTF",
+    "transformTFToMsg",
+]
