@@ -186,15 +186,15 @@ def derive_quaternion_to_rpy() -> Derivation:
     for _ in range(_SAMPLES):
         angles = _principal_angles(rng)
         at = dict(zip((phi, theta, psi), angles))
-        sample = slide_13.subs(at)
+        sample = slide_13.subs(at).evalf(60)
         back = rpy.subs(dict(zip(q, sample)), simultaneous=True)
         d.claim(
-            f"round trip at (φ, θ, ψ) = {angles}: slide 13, then back, to 50 digits",
+            f"round trip at (φ, θ, ψ) = {angles}: slide 13 to 60 digits, then back, equal to 50 digits",
             back.evalf(50),
             sp.Matrix(angles),
             simplify=_negligible,
         )
-    scaled = rpy_any_norm.subs(dict(zip(q, 3 * slide_13.subs(at))), simultaneous=True)
+    scaled = rpy_any_norm.subs(dict(zip(q, 3 * slide_13.subs(at).evalf(60))), simultaneous=True)
     d.claim(
         f"the any-norm form recovers {angles} from 3 q as well",
         scaled.evalf(50),
