@@ -66,3 +66,14 @@ def scalar_error(function: str, error: Exception, **arguments) -> Exception:
     ):
         return ValueError(f"{function}(): NaN in the input {arguments!r}")
     return error
+
+
+def require(function: str, nonzero: tuple[str, ...] = (), **arguments) -> None:
+    """Raise the ValueError ``scalar_error`` would, before any work (for composite functions)."""
+    for name, value in arguments.items():
+        problem = _describe_problem(name, value)
+        if problem:
+            raise ValueError(f"{function}(): {problem}")
+    for name in nonzero:
+        if not any(_flatten(arguments[name])):
+            raise ValueError(f"{function}(): {name} must be non-zero; got {arguments[name]!r}")

@@ -58,8 +58,8 @@ def normalize(q, out=None) -> np.ndarray:
 def inverse(q, out=None) -> np.ndarray:
     """``q⁻¹ = q* / ‖q‖²`` — not slide 7's ``q*/‖q‖``, which is wrong unless ‖q‖ = 1.
 
-    >>> inverse([2, 0, 0, 0])
-    array([0.5, 0. , 0. , 0. ])
+    >>> inverse([1, 1, 1, 1])
+    array([ 0.25, -0.25, -0.25, -0.25])
     """
     return apply("inverse", (q,), out)
 
@@ -104,7 +104,10 @@ def to_axis_angle(q) -> tuple[np.ndarray, np.ndarray]:
     axis[..., 0] = 1
     turning = np.any(q[..., 1:] != 0, axis=-1)
     if np.any(turning):
-        axis[turning] = apply("to_axis_angle", (q[turning],), kernel="rotation_axis")
+        # the axis ignores the scale of q: scale the vector part up so its squares cannot underflow
+        vectors = q[turning]
+        vectors /= np.abs(vectors[..., 1:]).max(axis=-1, keepdims=True)
+        axis[turning] = apply("to_axis_angle", (vectors,), kernel="rotation_axis")
     return axis, angle
 
 

@@ -18,6 +18,7 @@ import math
 
 from . import tolerances
 from ._generated import scalar as _formulas
+from ._validate import require
 from ._generated.scalar import (
     conjugate,
     from_axis_angle,
@@ -44,17 +45,20 @@ def identity() -> tuple[float, float, float, float]:
 
 def canonical(q) -> tuple:
     """The sign of ``q`` with ``w > 0`` (where ``w = 0``, the first non-zero component > 0)."""
+    require("canonical", q=q)
     first = next((c for c in q if c != 0), 0)
     return tuple(-c for c in q) if first < 0 else tuple(q)
 
 
 def to_axis_angle(q) -> tuple[tuple[float, float, float], float]:
     """``(axis, angle)``: a unit axis and an angle in [0, π]; the identity gives ((1, 0, 0), 0)."""
+    require("to_axis_angle", q=q)
     q = canonical(q)
     angle = _formulas.rotation_angle(q)
     if not any(q[1:]):
         return (1.0, 0.0, 0.0), angle
-    return _formulas.rotation_axis(q), angle
+    largest = max(abs(c) for c in q[1:])  # the axis ignores scale; avoid underflow in squares
+    return _formulas.rotation_axis(tuple(c / largest for c in q)), angle
 
 
 def from_matrix(m) -> tuple[float, float, float, float]:
@@ -63,6 +67,7 @@ def from_matrix(m) -> tuple[float, float, float, float]:
     ``m`` is three rows of three numbers; it must be a rotation within
     ``tolerances.ROTATION_TOLERANCE`` (see ``quatlearn.numeric.from_matrix``).
     """
+    require("from_matrix", m=m)
     residual = _formulas.orthogonality_residual(m)
     worst = max(abs(c) for row in residual for c in row)
     determinant = _formulas.determinant(m)
@@ -98,6 +103,7 @@ def to_rpy(q) -> tuple[float, float, float]:
 
     Accurate up to gimbal lock; at pitch = ±90° yaw is 0 and roll takes the whole turn.
     """
+    require("to_rpy", nonzero=("q",), q=q)
     north, south = _formulas.lock_terms(q)
     if north < tolerances.GIMBAL_TOLERANCE:
         roll, pitch, yaw = _formulas.gimbal_north(q)
@@ -113,6 +119,7 @@ def slerp(q0, q1, t: float) -> tuple[float, float, float, float]:
 
     Inputs are normalised; ``−q1`` is used where ``q0 · q1 < 0``.
     """
+    require("slerp", nonzero=("q0", "q1"), q0=q0, q1=q1, t=t)
     q0, q1 = normalize(q0), normalize(q1)
     if _formulas.dot(q0, q1) < 0:
         q1 = tuple(-c for c in q1)

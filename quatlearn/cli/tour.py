@@ -43,7 +43,7 @@ def _summary(result) -> str:
 
 
 def run(args: argparse.Namespace) -> int:
-    console = Console(soft_wrap=True)
+    console = Console()
     failed = 0
     for slides, claim in CLAIMS:
         for derivation in _for_slides(slides):
@@ -60,8 +60,8 @@ def run(args: argparse.Namespace) -> int:
                 verdict,
             ]
             body += [
-                f"[yellow]Erratum, slide {e.slide}:[/] the slide prints {e.printed}, but "
-                f"{e.correct}. {e.explanation} {e.counterexample}"
+                f"[yellow]Erratum, slide {e.slide}:[/] the slide prints {e.printed}, but the "
+                f"derivation gives {e.correct}. {e.explanation} {e.counterexample}"
                 for e in derivation.errata
             ]
             title = f"Slide {slides[0]}" + (f"–{slides[-1]}" if len(slides) > 1 else "")

@@ -48,6 +48,7 @@ class Erratum:
     """Something a slide prints that the derivation shows to be wrong."""
 
     slide: int
+    #: the slide's formula and the derived one, as plain (Unicode) text
     printed: str
     correct: str
     explanation: str
@@ -172,7 +173,11 @@ class Derivation:
             lines.extend("     " + row for row in sp.pretty(step.expr, use_unicode=True).splitlines())
         lines.append("Result:")
         lines.extend("     " + row for row in sp.pretty(self.result, use_unicode=True).splitlines())
-        lines.extend(f"Erratum (slide {e.slide}): {e.explanation}" for e in self.errata)
+        lines.extend(
+            f"Erratum (slide {e.slide}): the slide prints {e.printed}, the derivation gives "
+            f"{e.correct}. {e.explanation} {e.counterexample}"
+            for e in self.errata
+        )
         return "\n".join(lines)
 
     def to_markdown(self) -> str:
@@ -186,8 +191,8 @@ class Derivation:
         out.append(f"**Result** $$ {to_latex(self.result)} $$")
         for e in self.errata:
             out.append(
-                f"> **Erratum, slide {e.slide}.** The slide prints ${e.printed}$; "
-                f"the derivation gives ${e.correct}$. {e.explanation}"
+                f"> **Erratum, slide {e.slide}.** The slide prints `{e.printed}`; "
+                f"the derivation gives `{e.correct}`. {e.explanation} {e.counterexample}"
             )
         return "\n".join(out)
 

@@ -100,6 +100,21 @@ def derive_identities() -> Derivation:
         for b in _NAMES
     }
     d.step("the full table (rows: left factor, columns: right factor)", _table_matrix(table))
+    d.refute(
+        "slide 3 says i, j, k 'are all equal to √−1': if i = j then ij = i² = −1, but ij = k",
+        reduce_units(UNITS["i"] * UNITS["j"], known),
+        reduce_units(UNITS["i"] * UNITS["i"], known),
+    )
+    d.erratum(
+        Erratum(
+            slide=3,
+            printed="î, ĵ and k̂ are all equal to √−1",
+            correct="î² = ĵ² = k̂² = −1, with î, ĵ, k̂ three different units",
+            explanation="Each unit squares to −1, but they are not equal: their products "
+            "differ (ij = k while ii = −1), which is what makes the product non-commutative.",
+            counterexample="i = j would give ij = i² = −1, but ij = k.",
+        )
+    )
     return d.conclude(
         "table",
         {"table": table},
@@ -241,8 +256,8 @@ def derive_inverse() -> Derivation:
     d.erratum(
         Erratum(
             slide=7,
-            printed=r"q^{-1} = \frac{q^*}{\|q\|}",
-            correct=r"q^{-1} = \frac{q^*}{\|q\|^2}",
+            printed="q⁻¹ = q*/‖q‖",
+            correct="q⁻¹ = q*/‖q‖²",
             explanation="q q* = ‖q‖², so the conjugate must be divided by the squared "
             "magnitude; the two agree only for unit quaternions.",
             counterexample="q = 2: the slide gives 1, but 2 · 1 = 2 ≠ 1; the inverse is 1/2.",
