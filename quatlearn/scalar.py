@@ -8,8 +8,8 @@ generated ones in ``quatlearn/_generated/scalar.py``; this module adds the contr
 
 >>> multiply((0, 1, 0, 0), (0, 0, 1, 0))           # i j = k
 (0, 0, 0, 1)
->>> inverse((2.0, 0.0, 0.0, 0.0))
-(0.5, 0.0, 0.0, 0.0)
+>>> inverse((1.0, 1.0, 1.0, 1.0))
+(0.25, -0.25, -0.25, -0.25)
 """
 
 from __future__ import annotations
