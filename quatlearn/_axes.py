@@ -26,12 +26,30 @@ __all__ = ["AXES", "Convention", "convention"]
 
 #: name -> (inner axis, parity, repetition, frame), the table of ROS's transformations.py
 AXES: dict[str, tuple[int, int, int, int]] = {
-    "sxyz": (0, 0, 0, 0), "sxyx": (0, 0, 1, 0), "sxzy": (0, 1, 0, 0), "sxzx": (0, 1, 1, 0),
-    "syzx": (1, 0, 0, 0), "syzy": (1, 0, 1, 0), "syxz": (1, 1, 0, 0), "syxy": (1, 1, 1, 0),
-    "szxy": (2, 0, 0, 0), "szxz": (2, 0, 1, 0), "szyx": (2, 1, 0, 0), "szyz": (2, 1, 1, 0),
-    "rzyx": (0, 0, 0, 1), "rxyx": (0, 0, 1, 1), "ryzx": (0, 1, 0, 1), "rxzx": (0, 1, 1, 1),
-    "rxzy": (1, 0, 0, 1), "ryzy": (1, 0, 1, 1), "rzxy": (1, 1, 0, 1), "ryxy": (1, 1, 1, 1),
-    "ryxz": (2, 0, 0, 1), "rzxz": (2, 0, 1, 1), "rxyz": (2, 1, 0, 1), "rzyz": (2, 1, 1, 1),
+    "sxyz": (0, 0, 0, 0),
+    "sxyx": (0, 0, 1, 0),
+    "sxzy": (0, 1, 0, 0),
+    "sxzx": (0, 1, 1, 0),
+    "syzx": (1, 0, 0, 0),
+    "syzy": (1, 0, 1, 0),
+    "syxz": (1, 1, 0, 0),
+    "syxy": (1, 1, 1, 0),
+    "szxy": (2, 0, 0, 0),
+    "szxz": (2, 0, 1, 0),
+    "szyx": (2, 1, 0, 0),
+    "szyz": (2, 1, 1, 0),
+    "rzyx": (0, 0, 0, 1),
+    "rxyx": (0, 0, 1, 1),
+    "ryzx": (0, 1, 0, 1),
+    "rxzx": (0, 1, 1, 1),
+    "rxzy": (1, 0, 0, 1),
+    "ryzy": (1, 0, 1, 1),
+    "rzxy": (1, 1, 0, 1),
+    "ryxy": (1, 1, 1, 1),
+    "ryxz": (2, 0, 0, 1),
+    "rzxz": (2, 0, 1, 1),
+    "rxyz": (2, 1, 0, 1),
+    "rzyz": (2, 1, 1, 1),
 }
 _BY_TUPLE = {code: name for name, code in AXES.items()}
 _NEXT_AXIS = (1, 2, 0, 1)
@@ -48,7 +66,7 @@ class Convention(NamedTuple):
     frame: int
 
 
-def convention(axes: str | tuple[int, int, int, int], function: str = "convention") -> Convention:
+def convention(axes: str | tuple[int, int, int, int], function: str = "convention()") -> Convention:
     """Decode ``'sxyz'`` … ``'rzyz'`` (any case) or a 4-tuple such as ``(0, 0, 0, 0)``."""
     if isinstance(axes, str) and axes.lower() in AXES:
         code = AXES[axes.lower()]
@@ -56,7 +74,7 @@ def convention(axes: str | tuple[int, int, int, int], function: str = "conventio
         code = axes
     else:
         raise ValueError(
-            f"{function}(): axes must be one of the 24 conventions "
+            f"{function}: axes must be one of the 24 conventions "
             f"{', '.join(AXES)} (or their 4-tuples); got {axes!r}"
         )
     first, parity, repetition, frame = code

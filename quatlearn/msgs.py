@@ -24,16 +24,13 @@ geometry_msgs/Quaternion orientation
   float64 y
   float64 z
   float64 w
->>> print(to_yaml(Pose(orientation=Quaternion(w=1.0))))
-position: 
-  x: 0.0
-  y: 0.0
-  z: 0.0
-orientation: 
-  x: 0.0
-  y: 0.0
-  z: 0.0
-  w: 1.0
+>>> print(to_yaml(Quaternion(w=1.0)))
+x: 0.0
+y: 0.0
+z: 0.0
+w: 1.0
+>>> from_dict("geometry_msgs/Point", {"x": 1.0})
+Point(x=1.0, y=0.0, z=0.0)
 """
 
 from __future__ import annotations
@@ -66,7 +63,7 @@ __all__ = [
 
 
 def _ros(ros_type: str, default: Any = None, factory: Any = None) -> Any:
-    """A dataclass field that remembers its ROS field type (``float64``, ``geometry_msgs/Point`` …)."""
+    """A dataclass field that remembers its ROS type (``float64``, ``geometry_msgs/Point`` …)."""
     if factory is not None:
         return field(default_factory=factory, metadata={"ros": ros_type})
     return field(default=default, metadata={"ros": ros_type})
@@ -202,8 +199,17 @@ class TransformStamped(_Message):
 
 _CLASSES: dict[str, type] = {
     cls._type: cls
-    for cls in (Time, Header, Point, Vector3, Quaternion, Pose, Transform, PoseStamped,
-                TransformStamped)
+    for cls in (
+        Time,
+        Header,
+        Point,
+        Vector3,
+        Quaternion,
+        Pose,
+        Transform,
+        PoseStamped,
+        TransformStamped,
+    )
 }
 #: the message types :func:`show` and :func:`message_class` know, as ``rosmsg`` names them
 KNOWN_TYPES: tuple[str, ...] = tuple(name for name in _CLASSES if "/" in name)
@@ -294,7 +300,7 @@ def _yaml_lines(msg: Any, indent: str) -> list[str]:
 
 
 def from_yaml(type_name: str | type, text: str) -> Any:
-    """Parse what ``rostopic echo`` printed for one message of ``type_name`` (see :func:`to_yaml`)."""
+    """Parse what ``rostopic echo`` printed for one ``type_name`` message (see :func:`to_yaml`)."""
     cls = type_name if isinstance(type_name, type) else message_class(type_name)
     lines = [line.rstrip() for line in text.splitlines()]
     lines = [line for line in lines if line and line != "---"]
@@ -308,8 +314,10 @@ def _parse_block(lines: list[str], start: int, indent: str) -> tuple[dict[str, A
     """Read ``key: value`` lines at exactly ``indent``; a bare ``key:`` opens a nested block."""
     tree: dict[str, Any] = {}
     index = start
-    while index < len(lines) and lines[index].startswith(indent) and lines[index][len(indent)] != " ":
-        key, sep, value = lines[index][len(indent):].partition(":")
+    while (
+        index < len(lines) and lines[index].startswith(indent) and lines[index][len(indent)] != " "
+    ):
+        key, sep, value = lines[index][len(indent) :].partition(":")
         if not sep:
             raise ValueError(f"from_yaml(): expected 'name: value'; got {lines[index]!r}")
         index += 1
@@ -345,7 +353,9 @@ def _scalar(kind: type, text: str, cls: type, name: str) -> Any:
     try:
         return kind(text)
     except ValueError:
-        raise ValueError(f"from_yaml(): {cls._type}.{name}: {text!r} is not a {kind.__name__}") from None
+        raise ValueError(
+            f"from_yaml(): {cls._type}.{name}: {text!r} is not a {kind.__name__}"
+        ) from None
 
 
 def _string(text: str) -> str:
@@ -362,4 +372,3 @@ def _require_message(msg: Any, function: str) -> None:
     if not isinstance(msg, _Message):
         known = ", ".join(KNOWN_TYPES)
         raise ValueError(f"{function}(): expected a message ({known}); got {type(msg).__name__}")
-

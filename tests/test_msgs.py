@@ -156,7 +156,9 @@ def test_from_dict_missing_fields_take_defaults():
 
 
 def test_from_dict_unknown_field_names_the_fields():
-    with pytest.raises(ValueError, match=r"has no field 'rotation'; its fields are position, orientation"):
+    with pytest.raises(
+        ValueError, match=r"has no field 'rotation'; its fields are position, orientation"
+    ):
         msgs.from_dict("geometry_msgs/Pose", {"rotation": {}})
 
 

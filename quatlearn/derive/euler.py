@@ -1,4 +1,4 @@
-"""Euler angles in all 24 axis conventions, from composed elemental rotations (slide 13, generalised).
+"""Euler angles in all 24 conventions, from composed elemental rotations (slide 13 generalised).
 
 Slide 13 composes three rotations about fixed axes — roll about x, pitch about y, yaw about
 z — into one quaternion. That is one of 24 ways to turn three angles into a rotation
@@ -72,7 +72,9 @@ def mapped_quaternion(canonical: sp.Matrix, conv: Convention, angles: tuple) -> 
         first, third = third, first
     sign = -1 if conv.parity else 1
     a_i, a_j, a_k = angle_symbols()
-    q = canonical.subs({a_i: sign * first, a_j: sign * second, a_k: sign * third}, simultaneous=True)
+    q = canonical.subs(
+        {a_i: sign * first, a_j: sign * second, a_k: sign * third}, simultaneous=True
+    )
     out = [q[0], 0, 0, 0]
     for canonical_axis, axis in enumerate((conv.i, conv.j, conv.k)):
         out[1 + axis] = sign * q[1 + canonical_axis]
@@ -81,7 +83,10 @@ def mapped_quaternion(canonical: sp.Matrix, conv: Convention, angles: tuple) -> 
 
 def _rotation_matrix(q: sp.Matrix) -> sp.Matrix:
     """Columns ``q e q*`` for the unit vectors ``e`` (slide 10's sandwich, one axis at a time)."""
-    columns = [hamilton(hamilton(q, pure(e)), conjugate(q))[1:, 0] for e in (sp.eye(3)[:, n] for n in range(3))]
+    columns = [
+        hamilton(hamilton(q, pure(e)), conjugate(q))[1:, 0]
+        for e in (sp.eye(3)[:, n] for n in range(3))
+    ]
     return sp.Matrix.hstack(*columns)
 
 
@@ -92,8 +97,12 @@ def _half_angle_zero(expr: sp.Expr) -> sp.Expr:
     for angle in angle_symbols():
         c, s = sp.Dummy(f"c_{angle}"), sp.Dummy(f"s_{angle}")
         substitutions.update(
-            {sp.cos(angle): c**2 - s**2, sp.sin(angle): 2 * s * c, sp.cos(angle / 2): c,
-             sp.sin(angle / 2): s}
+            {
+                sp.cos(angle): c**2 - s**2,
+                sp.sin(angle): 2 * s * c,
+                sp.cos(angle / 2): c,
+                sp.sin(angle / 2): s,
+            }
         )
         units.append((c, s))
     polynomial = sp.expand(sp.sympify(expr).subs(substitutions))
@@ -108,16 +117,18 @@ def _trig_zero(expr: sp.Expr) -> sp.Expr:
 
 def derive_euler_angles() -> Derivation:
     """Every axis convention as a product of elemental rotations, reduced to two canonical forms."""
-    d = Derivation(
-        "euler-angles", "Euler angles in all 24 axis conventions", slides=(13,)
-    )
+    d = Derivation("euler-angles", "Euler angles in all 24 axis conventions", slides=(13,))
     a_i, a_j, a_k = angles = angle_symbols()
     (ax, ay, az), beta = axis_angle_symbols()
-    rotation = d.given("a rotation by β about the unit axis a (slide 9)", slides.slide_9_axis_angle())
+    rotation = d.given(
+        "a rotation by β about the unit axis a (slide 9)", slides.slide_9_axis_angle()
+    )
 
     def elemental(axis: int, angle: sp.Expr) -> sp.Matrix:
         unit = [int(axis == n) for n in range(3)]
-        return rotation.subs({ax: unit[0], ay: unit[1], az: unit[2], beta: angle}, simultaneous=True)
+        return rotation.subs(
+            {ax: unit[0], ay: unit[1], az: unit[2], beta: angle}, simultaneous=True
+        )
 
     alpha = sp.Symbol("alpha", real=True)
     q_A, q_B, q_C = (sp.Function(f"q_{axis}", commutative=False) for axis in "ABC")
@@ -182,7 +193,9 @@ def derive_euler_angles() -> Derivation:
         )
 
     q = quaternion_vector()
-    rotation_of_q = d.step("the rotation matrix of any q, column by column: q e q*", _rotation_matrix(q))
+    rotation_of_q = d.step(
+        "the rotation matrix of any q, column by column: q e q*", _rotation_matrix(q)
+    )
     for first in range(3):
         for parity in (0, 1):
             conv = convention((first, parity, 0, 0))
@@ -200,7 +213,10 @@ def derive_euler_angles() -> Derivation:
     elemental_matrix = [
         _rotation_matrix(elemental(axis, alpha)).applyfunc(sp.trigsimp) for axis in range(3)
     ]
-    d.step("the elemental rotation matrices R_x(α), R_y(α), R_z(α)", sp.Matrix.hstack(*elemental_matrix))
+    d.step(
+        "the elemental rotation matrices R_x(α), R_y(α), R_z(α)",
+        sp.Matrix.hstack(*elemental_matrix),
+    )
 
     def elemental_at(axis: int, angle: sp.Expr) -> sp.Matrix:
         return elemental_matrix[axis].subs(alpha, angle)
@@ -211,7 +227,9 @@ def derive_euler_angles() -> Derivation:
     )
     d.claim(
         "it is the rotation matrix of the Tait–Bryan quaternion",
-        matrix_tait_bryan, _rotation_matrix(tait_bryan), simplify=_half_angle_zero,
+        matrix_tait_bryan,
+        _rotation_matrix(tait_bryan),
+        simplify=_half_angle_zero,
     )
     matrix_proper = d.step(
         "the proper Euler matrix R_x(a_k) R_y(a_j) R_x(a_i)",
@@ -219,7 +237,9 @@ def derive_euler_angles() -> Derivation:
     )
     d.claim(
         "it is the rotation matrix of the proper Euler quaternion",
-        matrix_proper, _rotation_matrix(proper), simplify=_half_angle_zero,
+        matrix_proper,
+        _rotation_matrix(proper),
+        simplify=_half_angle_zero,
     )
 
     m = matrix_symbols()
@@ -261,17 +281,21 @@ def _back_from_tait_bryan(d: Derivation, matrix: sp.Matrix, m: sp.Matrix) -> dic
     )
     d.claim(
         "so sqrt(m00² + m10²) = |cos a_j|",
-        matrix[0, 0] ** 2 + matrix[1, 0] ** 2, sp.cos(a_j) ** 2,
+        matrix[0, 0] ** 2 + matrix[1, 0] ** 2,
+        sp.cos(a_j) ** 2,
     )
     cos_j = sp.sqrt(m[0, 0] ** 2 + m[1, 0] ** 2)
     regular = d.step(
         "for |a_j| < π/2 (cos a_j > 0) atan2 returns each angle",
-        sp.Matrix([sp.atan2(m[2, 1], m[2, 2]), sp.atan2(-m[2, 0], cos_j), sp.atan2(m[1, 0], m[0, 0])]),
+        sp.Matrix(
+            [sp.atan2(m[2, 1], m[2, 2]), sp.atan2(-m[2, 0], cos_j), sp.atan2(m[1, 0], m[0, 0])]
+        ),
         why="atan2(r sin t, r cos t) = t for r > 0 and −π < t ≤ π",
     )
     d.claim(
         "at a_j = π/2 the bottom row's pair vanishes: gimbal lock",
-        sp.Matrix([matrix[2, 1], matrix[2, 2]]).subs(a_j, sp.pi / 2), sp.zeros(2, 1),
+        sp.Matrix([matrix[2, 1], matrix[2, 2]]).subs(a_j, sp.pi / 2),
+        sp.zeros(2, 1),
     )
     for pitch, combined in ((sp.pi / 2, a_i - a_k), (-sp.pi / 2, a_i + a_k)):
         d.claim(
@@ -308,12 +332,15 @@ def _back_from_proper(d: Derivation, matrix: sp.Matrix, m: sp.Matrix) -> dict[st
     )
     d.claim(
         "so sqrt(m01² + m02²) = |sin a_j|",
-        matrix[0, 1] ** 2 + matrix[0, 2] ** 2, sp.sin(a_j) ** 2,
+        matrix[0, 1] ** 2 + matrix[0, 2] ** 2,
+        sp.sin(a_j) ** 2,
     )
     sin_j = sp.sqrt(m[0, 1] ** 2 + m[0, 2] ** 2)
     regular = d.step(
         "for 0 < a_j < π (sin a_j > 0) atan2 returns each angle",
-        sp.Matrix([sp.atan2(m[0, 1], m[0, 2]), sp.atan2(sin_j, m[0, 0]), sp.atan2(m[1, 0], -m[2, 0])]),
+        sp.Matrix(
+            [sp.atan2(m[0, 1], m[0, 2]), sp.atan2(sin_j, m[0, 0]), sp.atan2(m[1, 0], -m[2, 0])]
+        ),
         why="atan2(r sin t, r cos t) = t for r > 0 and −π < t ≤ π",
     )
     for pitch, combined in ((0, a_i + a_k), (sp.pi, a_i - a_k)):
@@ -331,7 +358,7 @@ def _back_from_proper(d: Derivation, matrix: sp.Matrix, m: sp.Matrix) -> dict[st
 
 
 def _tf_route(d: Derivation, matrix: sp.Matrix, m: sp.Matrix) -> dict[str, sp.Matrix]:
-    """tf's ``Matrix3x3::getEulerYPR`` (tf/LinearMath/Matrix3x3.h): asin, two solutions, row 0 at lock."""
+    """tf's ``Matrix3x3::getEulerYPR`` (tf/LinearMath/Matrix3x3.h): asin, two solutions, row 0."""
     a_i, a_j, a_k = angle_symbols()
     pitches = d.step(
         "tf's route: the two pitches whose sine is −m20 (tf's solution 1 and solution 2)",

@@ -74,7 +74,7 @@ def createQuaternionMsgFromYaw(yaw: float) -> msgs.Quaternion:
 
 
 def getYaw(q: Quaternion | msgs.Quaternion) -> float:
-    """The yaw of ``Matrix3x3(q).getRPY()`` — tf's gimbal rules included; a message is converted first."""
+    """The yaw of ``Matrix3x3(q).getRPY()``, tf's gimbal rules included; takes messages too."""
     if isinstance(q, msgs.Quaternion):
         q = quaternionMsgToTF(q)
     return Matrix3x3(_is(q, Quaternion, "getYaw()", "q")).getRPY()[2]

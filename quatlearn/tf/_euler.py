@@ -14,9 +14,9 @@ from __future__ import annotations
 import sys
 
 from .._axes import convention
-from . import (
-    _euler_lambdified as formulas,  # TEMPORARY: becomes `from .._generated import scalar as formulas`
-)
+
+# TEMPORARY: becomes `from .._generated import scalar as formulas` once codegen emits them
+from . import _euler_lambdified as formulas
 
 #: ``transformations.py``'s ``_EPS`` (4 ulp of 1): below it ``cos a_j`` or ``sin a_j`` counts as 0
 EPS = 4 * sys.float_info.epsilon
@@ -30,7 +30,9 @@ def quaternion_xyzw(ai: float, aj: float, ak: float, axes, function: str) -> tup
     if c.frame:
         ai, ak = ak, ai
     sign = -1.0 if c.parity else 1.0
-    canonical = formulas.euler_quaternion_proper if c.repetition else formulas.euler_quaternion_tait_bryan
+    canonical = (
+        formulas.euler_quaternion_proper if c.repetition else formulas.euler_quaternion_tait_bryan
+    )
     w, *vector = canonical(sign * ai, sign * aj, sign * ak)
     xyz = [0.0, 0.0, 0.0]
     for canonical_axis, axis in enumerate((c.i, c.j, c.k)):
@@ -64,7 +66,9 @@ def angles(m: Rows, axes, function: str) -> tuple[float, float, float]:
         read = formulas.euler_angles_proper if regular else formulas.euler_angles_proper_locked
     else:
         regular = formulas.euler_cos_tait_bryan(canonical) > EPS
-        read = formulas.euler_angles_tait_bryan if regular else formulas.euler_angles_tait_bryan_locked
+        read = (
+            formulas.euler_angles_tait_bryan if regular else formulas.euler_angles_tait_bryan_locked
+        )
     ax, ay, az = read(canonical)
     if c.parity:
         ax, ay, az = -ax, -ay, -az

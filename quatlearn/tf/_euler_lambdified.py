@@ -11,15 +11,23 @@ Arguments: ``ai, aj, ak`` are the angles (radians); ``m`` is a 3×3 matrix as th
 
 from __future__ import annotations
 
-from functools import cache, lru_cache
+from functools import cache
 
 __all__ = [
-    "euler_quaternion_tait_bryan", "euler_quaternion_proper",
-    "euler_matrix_tait_bryan", "euler_matrix_proper",
-    "euler_angles_tait_bryan", "euler_angles_tait_bryan_locked",
-    "euler_angles_proper", "euler_angles_proper_locked",
-    "euler_cos_tait_bryan", "euler_sin_proper",
-    "tf_pitch_solutions", "tf_roll_yaw", "tf_locked_down", "tf_locked_up",
+    "euler_quaternion_tait_bryan",
+    "euler_quaternion_proper",
+    "euler_matrix_tait_bryan",
+    "euler_matrix_proper",
+    "euler_angles_tait_bryan",
+    "euler_angles_tait_bryan_locked",
+    "euler_angles_proper",
+    "euler_angles_proper_locked",
+    "euler_cos_tait_bryan",
+    "euler_sin_proper",
+    "tf_pitch_solutions",
+    "tf_roll_yaw",
+    "tf_locked_down",
+    "tf_locked_up",
 ]
 
 

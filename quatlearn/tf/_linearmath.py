@@ -133,7 +133,10 @@ class Vector3:
         return generated.rotation_angle(relative) / 2
 
     def rotate(self, wAxis: Vector3, angle: float) -> Vector3:
-        """This vector rotated by ``angle`` about ``wAxis`` (tf requires a unit axis; any non-zero one works here)."""
+        """This vector rotated by ``angle`` about ``wAxis``.
+
+        tf requires a unit axis; here any non-zero axis works (it is normalised).
+        """
         return quatRotate(Quaternion(wAxis, angle), self)
 
     def __add__(self, v: Vector3) -> Vector3:
@@ -318,7 +321,7 @@ class Quaternion:
         return self._relative_angle(q, "Quaternion.angle()", shortest=False) / 2
 
     def angleShortestPath(self, q: Quaternion) -> float:
-        """The angle of the rotation from ``self`` to ``q``, in [0, π] (tf flips ``q`` when ``dot < 0``)."""
+        """The angle of the rotation from ``self`` to ``q``, in [0, π] (``−q`` if ``dot < 0``)."""
         return self._relative_angle(q, "Quaternion.angleShortestPath()", shortest=True)
 
     def _relative_angle(self, q: Quaternion, where: str, shortest: bool) -> float:
@@ -451,8 +454,10 @@ class Matrix3x3:
         return [v for row in self._rows for v in row]
 
     def setValue(self, xx, xy, xz, yx, yy, yz, zx, zy, zz) -> None:
-        values = [_real(v, "Matrix3x3.setValue()", f"entry {n}") for n, v in
-                  enumerate((xx, xy, xz, yx, yy, yz, zx, zy, zz))]
+        values = [
+            _real(v, "Matrix3x3.setValue()", f"entry {n}")
+            for n, v in enumerate((xx, xy, xz, yx, yy, yz, zx, zy, zz))
+        ]
         self._rows = [values[0:3], values[3:6], values[6:9]]
 
     def setIdentity(self) -> None:
@@ -498,7 +503,9 @@ class Matrix3x3:
         rounding — see ``quatlearn.to_rpy`` for a robust conversion.
         """
         if solution_number not in (1, 2):
-            raise ValueError(f"Matrix3x3.getRPY(): solution_number must be 1 or 2; got {solution_number!r}")
+            raise ValueError(
+                f"Matrix3x3.getRPY(): solution_number must be 1 or 2; got {solution_number!r}"
+            )
         rows = self._copy_rows()
         m20 = rows[2][0]
         if abs(m20) >= 1:
@@ -556,7 +563,7 @@ class Matrix3x3:
 
 
 class Transform:
-    """``tf::Transform``: a rotation (``getBasis()``, a Matrix3x3) and a translation (``getOrigin()``).
+    """``tf::Transform``: a rotation ``getBasis()`` (a Matrix3x3) and a translation ``getOrigin()``.
 
     ``Transform(q)``, ``Transform(q, origin)``, ``Transform(basis, origin)`` or
     ``Transform()`` (the identity here; tf leaves it uninitialised). ``t * v`` applies it
@@ -572,7 +579,9 @@ class Transform:
     __slots__ = ("_basis", "_origin")
     __hash__ = None
 
-    def __init__(self, rotation: Quaternion | Matrix3x3 | None = None, origin: Vector3 | None = None):
+    def __init__(
+        self, rotation: Quaternion | Matrix3x3 | None = None, origin: Vector3 | None = None
+    ):
         self._basis = Matrix3x3()
         self._origin = Vector3()
         if isinstance(rotation, Quaternion):
@@ -586,28 +595,30 @@ class Transform:
         self._origin = Vector3(*_is(origin, Vector3, "Transform.setOrigin()", "origin"))
 
     def getOrigin(self) -> Vector3:
-        """The translation (the stored object, as tf returns a reference)."""
+        """The translation: the stored object, as tf returns a reference.
+
+        ``t.getOrigin().setX(2)`` changes ``t``, as in tf; the setters store new objects,
+        so a Vector3 taken earlier keeps its value when ``t`` is set again (as a C++ copy).
+        """
         return self._origin
 
     def setBasis(self, basis: Matrix3x3) -> None:
         self._basis = Matrix3x3(*_is(basis, Matrix3x3, "Transform.setBasis()", "basis")._flat())
 
     def getBasis(self) -> Matrix3x3:
-        """The rotation matrix (the stored object, as tf returns a reference)."""
+        """The rotation matrix: the stored object, as tf returns a reference (see getOrigin)."""
         return self._basis
 
     def setRotation(self, q: Quaternion) -> None:
         """``getBasis().setRotation(q)``: divides by ``q.length2()``, so slide 16's
         ``Quaternion(0, 0, 0.707, 0.707)`` still gives an exact 90° rotation."""
-        _is(q, Quaternion, "Transform.setRotation()", "q")
-        self._basis.setRotation(q)
+        self._basis = Matrix3x3(_is(q, Quaternion, "Transform.setRotation()", "q"))
 
     def getRotation(self) -> Quaternion:
         return self._basis.getRotation()
 
     def setIdentity(self) -> None:
-        self._basis.setIdentity()
-        self._origin = Vector3()
+        self._basis, self._origin = Matrix3x3(), Vector3()
 
     @staticmethod
     def getIdentity() -> Transform:
@@ -633,7 +644,7 @@ class Transform:
         return self._basis * _is(v, Vector3, "Transform()", "v") + self._origin
 
     def __mul__(self, other):
-        """``t * v`` applies the transform; ``t1 * t2`` composes; ``t * q`` is ``getRotation() * q``."""
+        """``t * v`` applies it; ``t1 * t2`` composes; ``t * q`` is ``getRotation() * q``."""
         if isinstance(other, Vector3):
             return self(other)
         if isinstance(other, Quaternion):

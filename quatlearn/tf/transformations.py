@@ -164,7 +164,9 @@ def quaternion_multiply(quaternion1, quaternion0) -> np.ndarray:
     """
     where = "quaternion_multiply()"
     return _array_xyzw(
-        scalar.multiply(_wxyz(quaternion1, where, "quaternion1"), _wxyz(quaternion0, where, "quaternion0"))
+        scalar.multiply(
+            _wxyz(quaternion1, where, "quaternion1"), _wxyz(quaternion0, where, "quaternion0")
+        )
     )
 
 
@@ -202,7 +204,9 @@ def quaternion_from_matrix(matrix) -> np.ndarray:
     ``w`` comes out positive when the trace is positive; otherwise the component of the
     largest diagonal entry does (the same choice as tf's ``Matrix3x3::getRotation``).
     """
-    return np.array(_tf_shepperd(_rotation_rows(matrix, "quaternion_from_matrix()")), dtype=np.float64)
+    return np.array(
+        _tf_shepperd(_rotation_rows(matrix, "quaternion_from_matrix()")), dtype=np.float64
+    )
 
 
 def quaternion_about_axis(angle: float, axis) -> np.ndarray:
@@ -221,7 +225,9 @@ def quaternion_about_axis(angle: float, axis) -> np.ndarray:
     return _array_xyzw(scalar.from_axis_angle(tuple(vector), _number(angle, where, "angle")))
 
 
-def quaternion_slerp(quat0, quat1, fraction: float, spin: int = 0, shortestpath: bool = True) -> np.ndarray:
+def quaternion_slerp(
+    quat0, quat1, fraction: float, spin: int = 0, shortestpath: bool = True
+) -> np.ndarray:
     """Spherical linear interpolation from ``quat0`` (fraction 0) to ``quat1`` (fraction 1).
 
     As ROS's: both inputs are normalised; with ``shortestpath`` the far hemisphere's

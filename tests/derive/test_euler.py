@@ -26,7 +26,7 @@ def _numeric(expr, symbols):
 
 def test_registered_after_quaternion_to_rpy():
     names = derive.names()
-    assert names.index("euler-angles") == names.index("quaternion-to-rpy") + 1
+    assert names.index("quaternion-to-rpy") < names.index("euler-angles") < names.index("slerp")
 
 
 def test_check_against_slide_13(euler):

@@ -1,0 +1,322 @@
+"""tf.transformations: ROS's doctest values, all 24 Euler conventions, peers and the core."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from hypothesis import assume, given, settings
+from hypothesis import strategies as st
+
+import quatlearn
+from quatlearn import msgs, tf
+from quatlearn._axes import AXES
+from quatlearn.tf import transformations as tft
+
+Rotation = pytest.importorskip("scipy.spatial.transform").Rotation
+euler3d = pytest.importorskip("transforms3d.euler")
+
+angle = st.floats(-2 * math.pi, 2 * math.pi, allow_nan=False)
+component = st.floats(-1.0, 1.0, allow_nan=False)
+
+
+@st.composite
+def xyzw(draw) -> np.ndarray:
+    q = np.array(draw(st.tuples(component, component, component, component)))
+    assume(np.linalg.norm(q) > 0.1)
+    return q
+
+
+def rotation_matrix(angle: float, direction) -> np.ndarray:
+    """The 4×4 rotation about ``direction`` (ROS's rotation_matrix without a point), via scipy."""
+    axis = np.asarray(direction, dtype=float)
+    out = np.identity(4)
+    out[:3, :3] = Rotation.from_rotvec(angle * axis / np.linalg.norm(axis)).as_matrix()
+    return out
+
+
+def same_quaternion_rotation(p, q, tol=1e-12) -> bool:
+    p, q = np.asarray(p) / np.linalg.norm(p), np.asarray(q) / np.linalg.norm(q)
+    return min(np.abs(p - q).max(), np.abs(p + q).max()) <= tol
+
+
+def same_angles(a, b, tol=1e-9) -> bool:
+    """Equal as turns: −π and π (from atan2 of a signed zero) are the same angle."""
+    difference = np.asarray(a) - np.asarray(b)
+    return bool(np.all(np.abs(np.angle(np.exp(1j * difference))) <= tol))
+
+
+def scipy_sequence(axes: str) -> str:
+    """scipy: lower case for static (extrinsic) axes, upper case for rotating (intrinsic)."""
+    return axes[1:] if axes[0] == "s" else axes[1:].upper()
+
+
+# -- ROS's doctests, ported ------------------------------------------------------------------
+
+
+def test_module_example_rxyz_and_quaternions():
+    alpha, beta, gamma = 0.123, -1.234, 2.345
+    xaxis, yaxis, zaxis = (1, 0, 0), (0, 1, 0), (0, 0, 1)
+    Rx, Ry, Rz = (
+        rotation_matrix(alpha, xaxis),
+        rotation_matrix(beta, yaxis),
+        rotation_matrix(gamma, zaxis),
+    )
+    R = Rx @ Ry @ Rz
+    assert np.allclose([alpha, beta, gamma], tft.euler_from_matrix(R, "rxyz"))
+    Re = tft.euler_matrix(alpha, beta, gamma, "rxyz")
+    assert np.allclose(R, Re)
+    al, be, ga = tft.euler_from_matrix(Re, "rxyz")
+    assert np.allclose(Re, tft.euler_matrix(al, be, ga, "rxyz"))
+    qx = tft.quaternion_about_axis(alpha, xaxis)
+    qy = tft.quaternion_about_axis(beta, yaxis)
+    qz = tft.quaternion_about_axis(gamma, zaxis)
+    q = tft.quaternion_multiply(tft.quaternion_multiply(qx, qy), qz)
+    assert np.allclose(R, tft.quaternion_matrix(q))
+
+
+def test_euler_matrix_doctest_values():
+    assert np.allclose(np.sum(tft.euler_matrix(1, 2, 3, "syxz")[0]), -1.34786452)
+    assert np.allclose(np.sum(tft.euler_matrix(1, 2, 3, (0, 1, 0, 1))[0]), -0.383436184)
+
+
+@pytest.mark.parametrize("axes", list(AXES) + list(AXES.values()))
+def test_euler_from_matrix_round_trip_every_convention(axes):
+    rng = np.random.default_rng(24)
+    for angles in (4.0 * math.pi) * (rng.random((10, 3)) - 0.5):
+        R0 = tft.euler_matrix(*angles, axes=axes)
+        R1 = tft.euler_matrix(*tft.euler_from_matrix(R0, axes), axes=axes)
+        assert np.allclose(R0, R1)
+
+
+def test_euler_from_matrix_doctest_syxz():
+    R0 = tft.euler_matrix(1, 2, 3, "syxz")
+    R1 = tft.euler_matrix(*tft.euler_from_matrix(R0, "syxz"), axes="syxz")
+    assert np.allclose(R0, R1)
+
+
+def test_euler_from_quaternion_doctest():
+    assert np.allclose(tft.euler_from_quaternion([0.06146124, 0, 0, 0.99810947]), [0.123, 0, 0])
+
+
+def test_quaternion_from_euler_doctest():
+    expected = [0.310622, -0.718287, 0.444435, 0.435953]
+    assert np.allclose(tft.quaternion_from_euler(1, 2, 3, "ryxz"), expected)
+    assert np.allclose(tft.quaternion_from_euler([1, 2, 3], axes="ryxz"), expected)
+
+
+def test_quaternion_about_axis_doctest():
+    assert np.allclose(tft.quaternion_about_axis(0.123, (1, 0, 0)), [0.06146124, 0, 0, 0.99810947])
+
+
+def test_quaternion_matrix_doctest():
+    R = tft.quaternion_matrix([0.06146124, 0, 0, 0.99810947])
+    assert np.allclose(R, rotation_matrix(0.123, (1, 0, 0)))
+
+
+def test_quaternion_from_matrix_doctest():
+    q = tft.quaternion_from_matrix(rotation_matrix(0.123, (1, 2, 3)))
+    assert np.allclose(q, [0.0164262, 0.0328524, 0.0492786, 0.9981095])
+
+
+def test_quaternion_multiply_doctest():
+    assert np.allclose(tft.quaternion_multiply([1, -2, 3, 4], [-5, 6, 7, 8]), [-44, -14, 48, 28])
+
+
+def test_quaternion_conjugate_doctest():
+    q0 = tft.random_quaternion()
+    q1 = tft.quaternion_conjugate(q0)
+    assert q1[3] == q0[3] and all(q1[:3] == -q0[:3])
+
+
+def test_quaternion_inverse_doctest():
+    q0 = tft.random_quaternion()
+    assert np.allclose(tft.quaternion_multiply(q0, tft.quaternion_inverse(q0)), [0, 0, 0, 1])
+
+
+def test_quaternion_slerp_doctest():
+    q0, q1 = tft.random_quaternion(), tft.random_quaternion()
+    assert np.allclose(tft.quaternion_slerp(q0, q1, 0.0), q0)
+    assert np.allclose(tft.quaternion_slerp(q0, q1, 1.0, 1), q1)
+    q = tft.quaternion_slerp(q0, q1, 0.5)
+    angle = math.acos(np.dot(q0, q))
+    assert np.allclose(2.0, math.acos(np.dot(q0, q1)) / angle) or np.allclose(
+        2.0, math.acos(-np.dot(q0, q1)) / angle
+    )
+
+
+def test_random_quaternion_doctest():
+    assert np.allclose(1.0, np.linalg.norm(tft.random_quaternion()))
+    assert tft.random_quaternion(np.random.random(3)).shape == (4,)
+
+
+def test_random_quaternion_is_ros_mapping_of_rand():
+    rand = (0.25, 0.1, 0.7)
+    r1, r2 = math.sqrt(1 - rand[0]), math.sqrt(rand[0])
+    t1, t2 = 2 * math.pi * rand[1], 2 * math.pi * rand[2]
+    expected = (math.sin(t1) * r1, math.cos(t1) * r1, math.sin(t2) * r2, math.cos(t2) * r2)
+    assert np.allclose(tft.random_quaternion(rand), expected, rtol=0, atol=1e-16)
+
+
+# -- the 24 conventions against peers --------------------------------------------------------
+
+
+@pytest.mark.parametrize("axes", list(AXES))
+@settings(max_examples=25)  # × 24 conventions
+@given(angles=st.tuples(angle, angle, angle))
+def test_quaternion_from_euler_matches_scipy_and_transforms3d(axes, angles):
+    q = tft.quaternion_from_euler(*angles, axes=axes)
+    expected = Rotation.from_euler(scipy_sequence(axes), angles).as_quat()
+    assert same_quaternion_rotation(q, expected, tol=1e-12)
+    w, x, y, z = euler3d.euler2quat(*angles, axes=axes)
+    assert np.allclose(q, (x, y, z, w), atol=1e-12)  # the same sign as Gohlke's code
+
+
+@pytest.mark.parametrize("axes", list(AXES))
+@settings(max_examples=25)  # × 24 conventions
+@given(angles=st.tuples(angle, angle, angle))
+def test_euler_matrix_matches_scipy(axes, angles):
+    M = tft.euler_matrix(*angles, axes=axes)
+    assert np.allclose(M[:3, :3], Rotation.from_euler(scipy_sequence(axes), angles).as_matrix())
+    assert np.allclose(
+        M[:3, :3], tft.quaternion_matrix(tft.quaternion_from_euler(*angles, axes=axes))[:3, :3]
+    )
+
+
+@pytest.mark.parametrize("axes", list(AXES))
+@settings(max_examples=25)  # × 24 conventions
+@given(q=xyzw())
+def test_euler_from_quaternion_matches_transforms3d(axes, q):
+    ours = tft.euler_from_quaternion(q, axes)
+    x, y, z, w = q / np.linalg.norm(q)
+    assert same_angles(ours, euler3d.quat2euler((w, x, y, z), axes))
+    again = tft.quaternion_from_euler(*ours, axes=axes)
+    assert same_quaternion_rotation(again, q, tol=1e-9)
+
+
+@pytest.mark.parametrize("axes", ["sxyz", "rzyx", "szyz", "rxyx"])
+def test_euler_from_matrix_at_gimbal_lock_keeps_rotation(axes):
+    middle = 0.0 if AXES[axes][2] else math.pi / 2  # proper Euler locks at 0, Tait–Bryan at 90°
+    M = tft.euler_matrix(0.3, middle, -0.4, axes)
+    angles = tft.euler_from_matrix(M, axes)
+    assert np.allclose(tft.euler_matrix(*angles, axes=axes), M)
+    assert same_angles(angles, euler3d.mat2euler(M, axes))
+
+
+# -- against the numeric core ----------------------------------------------------------------
+
+
+@settings(deadline=None)  # the batched core may compile on first use
+@given(xyzw(), xyzw())
+def test_products_and_inverse_match_core(p, q):
+    assert np.allclose(
+        tft.quaternion_multiply(p, q),
+        quatlearn.to_xyzw(quatlearn.multiply(quatlearn.from_xyzw(p), quatlearn.from_xyzw(q))),
+    )
+    assert np.allclose(
+        tft.quaternion_inverse(p), quatlearn.to_xyzw(quatlearn.inverse(quatlearn.from_xyzw(p)))
+    )
+    assert np.allclose(
+        tft.quaternion_matrix(p)[:3, :3], quatlearn.to_matrix(quatlearn.from_xyzw(p))
+    )
+
+
+@settings(deadline=None)  # the batched core may compile on first use
+@given(st.tuples(angle, angle, angle))
+def test_sxyz_is_core_from_rpy(angles):
+    assert np.allclose(
+        tft.quaternion_from_euler(*angles), quatlearn.to_xyzw(quatlearn.from_rpy(*angles))
+    )
+
+
+@settings(deadline=None)  # the batched core may compile on first use
+@given(xyzw())
+def test_quaternion_from_matrix_matches_core(q):
+    ours = tft.quaternion_from_matrix(tft.quaternion_matrix(q))
+    core = quatlearn.to_xyzw(quatlearn.from_matrix(quatlearn.to_matrix(quatlearn.from_xyzw(q))))
+    assert same_quaternion_rotation(ours, core)
+    assert same_quaternion_rotation(ours, q, tol=1e-12)
+
+
+@settings(deadline=None)  # the batched core may compile on first use
+@given(xyzw(), xyzw(), st.floats(0.0, 1.0))
+def test_quaternion_slerp_matches_core(p, q, t):
+    assume(abs(abs(np.dot(p, q)) / (np.linalg.norm(p) * np.linalg.norm(q)) - 1) > 1e-9)
+    core = quatlearn.to_xyzw(quatlearn.slerp(quatlearn.from_xyzw(p), quatlearn.from_xyzw(q), t))
+    assert same_quaternion_rotation(tft.quaternion_slerp(p, q, t), core, tol=1e-9)
+
+
+def test_quaternion_slerp_long_way_and_spin():
+    p, q = tft.quaternion_about_axis(0.0, (0, 0, 1)), -tft.quaternion_about_axis(1.0, (0, 0, 1))
+    short = tft.quaternion_slerp(p, q, 0.5)
+    assert same_quaternion_rotation(short, tft.quaternion_about_axis(0.5, (0, 0, 1)))
+    long = tft.quaternion_slerp(p, q, 0.5, shortestpath=False)
+    assert same_quaternion_rotation(long, tft.quaternion_about_axis(0.5 - math.pi, (0, 0, 1)))
+
+
+# -- inputs --------------------------------------------------------------------------------
+
+
+def test_accepts_tf_and_message_quaternions():
+    q = tf.createQuaternionFromRPY(0.2, 0.5, 1.0)
+    assert np.allclose(tft.euler_from_quaternion(q), (0.2, 0.5, 1.0))
+    assert np.allclose(tft.euler_from_quaternion(tf.quaternionTFToMsg(q)), (0.2, 0.5, 1.0))
+
+
+def test_typical_ros_python_code_runs():
+    from quatlearn.msgs import Pose, Quaternion
+
+    pose = Pose()
+    pose.orientation = Quaternion(*tft.quaternion_from_euler(0.0, 0.0, math.pi / 4))
+    o = pose.orientation
+    roll, pitch, yaw = tft.euler_from_quaternion([o.x, o.y, o.z, o.w])
+    assert (roll, pitch, yaw) == pytest.approx((0.0, 0.0, math.pi / 4))
+    turned = tft.quaternion_multiply(
+        tft.quaternion_from_euler(0, 0, math.pi / 4), [o.x, o.y, o.z, o.w]
+    )
+    assert tft.euler_from_quaternion(turned)[2] == pytest.approx(math.pi / 2)
+    assert isinstance(pose.orientation, msgs.Quaternion)
+
+
+@pytest.mark.parametrize(
+    "call, message",
+    [
+        (lambda: tft.quaternion_matrix([0, 0, 0, 0]), r"quaternion_matrix\(\): quaternion is zero"),
+        (
+            lambda: tft.quaternion_inverse([0, 0, 0, 0]),
+            r"quaternion_inverse\(\): quaternion is zero",
+        ),
+        (
+            lambda: tft.euler_from_quaternion([0, 0, 0, 0]),
+            r"euler_from_quaternion\(\): quaternion is zero",
+        ),
+        (
+            lambda: tft.quaternion_multiply([1, 2, 3], [0, 0, 0, 1]),
+            r"quaternion1 must be 4 numbers",
+        ),
+        (
+            lambda: tft.quaternion_conjugate([0, "a", 0, 1]),
+            r"quaternion\[1\] must be a finite real",
+        ),
+        (
+            lambda: tft.quaternion_about_axis(1.0, (0, 0, 0)),
+            r"axis must be three numbers, not all zero",
+        ),
+        (lambda: tft.quaternion_about_axis(math.nan, (0, 0, 1)), r"angle must be a finite real"),
+        (lambda: tft.euler_matrix(1, 2, 3, "xyz"), r"euler_matrix\(\): axes must be one of the 24"),
+        (lambda: tft.euler_from_matrix(np.eye(2)), r"matrix must be 3×3 or 4×4"),
+        (lambda: tft.quaternion_from_euler(1, 2, math.inf), r"ak must be a finite real number"),
+        (lambda: tft.quaternion_slerp([0, 0, 0, 0], [0, 0, 0, 1], 0.5), r"quat0 is zero"),
+        (lambda: tft.random_quaternion([0.5, 2.0, 0.1]), r"rand must be three numbers in \[0, 1\]"),
+    ],
+)
+def test_bad_input_is_value_error(call, message):
+    with pytest.raises(ValueError, match=message):
+        call()
+
+
+def test_axes_error_lists_the_conventions():
+    with pytest.raises(ValueError) as caught:
+        tft.quaternion_from_euler(0, 0, 0, "sxyy")
+    assert all(name in str(caught.value) for name in AXES)
