@@ -1,0 +1,60 @@
+"""``quatlearn check SUBMISSION [--set SET]`` — a student's self-check before handing in.
+
+Runs the public checks only, in the same sandbox the grader uses, and says how many hidden
+checks run at grading. The set comes from the ``# quatlearn exercise: <set>`` line of the
+file, or from ``--set``. Exit 0 when every public check passes, 1 when one fails, 2 when
+the set or the file cannot be found.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+
+from rich.console import Console
+
+from ..errors import GradingError
+from ..grading import assign
+from ..grading.grade import Grader, Options
+from ._grading import add_limits, find_set, show
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    parser = subparsers.add_parser("check", help="Run the public checks on your homework file.")
+    parser.add_argument("submission", metavar="SUBMISSION", help="your .py or .ipynb file")
+    parser.add_argument("--set", metavar="SET", help="the exercise set (default: from the file)")
+    add_limits(parser)
+    parser.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    console, errors = Console(soft_wrap=True), Console(stderr=True, soft_wrap=True)
+    name = args.set or assign.set_of_file(args.submission)
+    if name is None:
+        errors.print(f"[bold red]error:[/] {args.submission} has no '# quatlearn exercise: <set>' "
+                     "line; name the set with --set SET", highlight=False)
+        return 2
+    exercise_set = find_set(name, errors)
+    if exercise_set is None:
+        return 2
+    options = Options(timeout=args.timeout, memory_mb=args.memory, hidden=False)
+    try:
+        with Grader(exercise_set, options) as grader:
+            result = grader.grade(args.submission)
+    except GradingError as error:
+        errors.print(f"[bold red]error:[/] {error}", highlight=False)
+        return 2
+    show(result, console)
+    hidden = _hidden_count(exercise_set)
+    if all(check.passed for check in result.checks):
+        console.print(f"[green]public checks passed[/] ({hidden} hidden checks run at grading)")
+        return 0
+    failed = sum(not check.passed for check in result.checks)
+    console.print(f"[red]{failed} of {len(result.checks)} public checks failed[/] "
+                  f"({hidden} hidden checks run at grading)")
+    return 1
+
+
+def _hidden_count(exercise_set) -> int:
+    manifest = json.loads((exercise_set.path / "manifest.json").read_text(encoding="utf-8"))
+    return int(manifest.get("hidden_checks", 0))

@@ -1,0 +1,343 @@
+"""The sandboxed child program: a trusted supervisor, and the worker that runs student code.
+
+The grader starts this file as a script, ``python -I _child.py CONFIG STATUS_FD REPLY_FD``;
+it is never imported, and it never imports the quatlearn package (only its sibling modules
+``_sandbox``, ``_wire`` and ``exprtree``, loaded by path), so that quatlearn's reference code
+is not sitting in the student's ``sys.modules``.
+
+Supervisor (this process, still trusted): reads the JSON config file, makes itself a child
+subreaper, forks the worker, waits for it, then kills every descendant that is left —
+including ones that escaped with ``setsid`` or a double fork, which the subreaper gets back
+— and writes one JSON status line (exit code or signal) on STATUS_FD, which the worker
+cannot reach.
+
+Worker: moves to its own process group, applies the resource limits, drops to the slot's
+uid, installs the import guard, then compiles and executes the submission and answers each
+request on REPLY_FD, one JSON line per event::
+
+    {"event": "ready", "violations": [...]}
+    {"event": "import-failed", "error": {...}, "violations": [...]}
+    {"event": "done", "i": 0, "results": [{"value": ...} | {"error": {...}}, ...], "violations": [...]}
+"""
+
+from __future__ import annotations
+
+import builtins
+import importlib.util
+import json
+import os
+import signal
+import sys
+import time
+import traceback
+import types
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+_IMPORT_MACHINERY = ("<frozen importlib", os.path.dirname(importlib.util.__file__))
+
+
+def _load(name: str):
+    spec = importlib.util.spec_from_file_location(
+        f"_quatlearn_grading_{name}", os.path.join(HERE, f"{name}.py")
+    )
+    module = importlib.util.module_from_spec(spec)
+    sys.modules[spec.name] = module  # dataclasses look their module up there
+    spec.loader.exec_module(module)
+    return module
+
+
+# -- supervisor -----------------------------------------------------------------------------
+
+
+def main(argv: list[str]) -> int:
+    config_path, status_fd, reply_fd = argv[1], int(argv[2]), int(argv[3])
+    with open(config_path, encoding="utf-8") as handle:
+        config = json.load(handle)
+    sandbox = _load("_sandbox")
+    wire = _load("_wire")
+    sandbox.die_with_parent()
+    subreaper = sandbox.become_subreaper()
+    pid = os.fork()
+    if pid == 0:
+        os.close(status_fd)
+        code = 70
+        try:
+            code = _worker(config, os.fdopen(reply_fd, "w", buffering=1, encoding="utf-8"), sandbox, wire)
+        finally:
+            _exit_like_python(code)
+    os.close(reply_fd)
+    status = _supervise(pid, config, sandbox)
+    status["subreaper"] = subreaper
+    with os.fdopen(status_fd, "w", encoding="utf-8") as out:
+        out.write(json.dumps(status) + "\n")
+    return 0
+
+
+def _exit_like_python(code: int) -> None:
+    """Run atexit hooks and flush output as a normal exit would, then leave at once."""
+    import atexit
+
+    try:
+        atexit._run_exitfuncs()
+    except BaseException:  # noqa: BLE001
+        pass
+    for stream in (sys.stdout, sys.stderr):
+        try:
+            stream.flush()
+        except BaseException:  # noqa: BLE001
+            pass
+    os._exit(code)
+
+
+def _supervise(pid: int, config: dict, sandbox) -> dict:
+    def stop(signum, frame):  # the grader's wall-clock kill
+        try:
+            os.killpg(pid, signal.SIGKILL)
+        except OSError:
+            pass
+
+    signal.signal(signal.SIGTERM, stop)
+    while True:
+        try:
+            _, raw = os.waitpid(pid, 0)
+            break
+        except InterruptedError:
+            continue
+        except ChildProcessError:
+            raw = 0
+            break
+    status = {"code": os.WEXITSTATUS(raw) if os.WIFEXITED(raw) else None,
+              "signal": os.WTERMSIG(raw) if os.WIFSIGNALED(raw) else None}
+    status["descendants_killed"] = _kill_leftovers(config.get("uid"), sandbox)
+    return status
+
+
+def _kill_leftovers(uid, sandbox) -> int:
+    """Kill everything the worker left behind; return how many processes were signalled."""
+    killed = 0
+    if uid is not None:  # one kill(-1) as the slot's uid reaches every process it owns
+        helper = os.fork()
+        if helper == 0:
+            try:
+                os.setresuid(uid, uid, uid)
+                os.kill(-1, signal.SIGKILL)
+            finally:
+                os._exit(0)
+        os.waitpid(helper, 0)
+    for _ in range(200):
+        left = sandbox.descendants(os.getpid())
+        if uid is not None:
+            left += [p for p in sandbox.processes_of_uid(uid) if p not in left]
+        _reap()
+        left = [p for p in left if _alive(p)]
+        if not left:
+            break
+        killed += sandbox.kill_pids(left)
+        time.sleep(0.005)
+    _reap()
+    return killed
+
+
+def _alive(pid: int) -> bool:
+    try:
+        with open(f"/proc/{pid}/stat", "rb") as handle:
+            return handle.read().rsplit(b")", 1)[1].split()[0] != b"Z"
+    except OSError:
+        return False
+
+
+def _reap() -> None:
+    while True:
+        try:
+            pid, _ = os.waitpid(-1, os.WNOHANG)
+        except ChildProcessError:
+            return
+        if pid == 0:
+            return
+
+
+# -- worker ---------------------------------------------------------------------------------
+
+
+#: standard-library modules loaded before privileges are dropped, so that a submission can use
+#: them even where the interpreter's own files are not readable by the sandbox uid
+STDLIB = (
+    "abc", "array", "atexit", "bisect", "cmath", "collections", "contextlib", "copy",
+    "dataclasses", "decimal", "enum", "fractions", "functools", "heapq", "inspect", "itertools",
+    "json", "math", "numbers", "operator", "random", "re", "signal", "statistics", "string",
+    "struct", "subprocess", "textwrap", "threading", "time", "traceback", "typing", "warnings",
+)
+
+
+def _preload(names) -> None:
+    for name in names:
+        try:
+            importlib.import_module(name)
+        except Exception:  # noqa: BLE001 — a missing optional library is the student's error later
+            continue
+
+
+def _worker(config: dict, reply, sandbox, wire) -> int:
+    os.setpgid(0, 0)
+    sandbox.die_with_parent()
+    limits = sandbox.Limits(**config["limits"])
+    uid = config.get("uid")
+    _preload(STDLIB + tuple(config.get("preload", ())))
+    if uid is not None:
+        if config.get("isolate_network", True):
+            sandbox.isolate_network()
+        sandbox.apply_limits(limits, processes=True)
+        sandbox.drop_privileges(uid, uid)
+    elif config.get("apply_limits", True):
+        sandbox.apply_limits(limits, processes=False)
+    os.chdir(config["scratch"])
+    os.environ.clear()
+    os.environ.update(config["env"])
+    devnull = os.open(os.devnull, os.O_RDONLY)
+    os.dup2(devnull, 0)
+    os.close(devnull)
+    sys.argv = [config["path"]]
+    return Runner(config, reply, wire).run()
+
+
+class Guard:
+    """Refuses imports of quatlearn modules that the exercise set does not allow.
+
+    It sits both in ``builtins.__import__`` (which sees every ``import`` statement, cached or
+    not) and on ``sys.meta_path`` (which sees ``importlib.import_module`` of a module not yet
+    loaded). Only imports made by the submission's own code are judged: quatlearn's allowed
+    modules may import whatever they need.
+    """
+
+    def __init__(self, allow: list[str], forbid: list[str]):
+        self.allow, self.forbid = tuple(allow), tuple(forbid)
+        self.violations: list[dict] = []
+        self.original = builtins.__import__
+
+    def allowed(self, name: str) -> bool:
+        if name in self.forbid:
+            return False
+        if name != "quatlearn" and not name.startswith("quatlearn."):
+            return True
+        return any(
+            name == module or name.startswith(module + ".") or module.startswith(name + ".")
+            for module in self.allow
+        )
+
+    def refuse(self, name: str, frame) -> None:
+        where = {"module": name}
+        if frame is not None:
+            where.update(function=frame.f_code.co_name, line=frame.f_lineno)
+        self.violations.append(where)
+        allowed = ", ".join(self.allow) or "no quatlearn module"
+        raise ImportError(
+            f"imports quatlearn's reference code ({name}), which is not allowed "
+            f"in this exercise (allowed: {allowed})"
+        )
+
+    def __call__(self, name, globals=None, locals=None, fromlist=(), level=0):
+        if level == 0 and isinstance(globals, dict) and globals.get("__name__") == "submission":
+            wanted = [name] + [f"{name}.{item}" for item in (fromlist or ()) if isinstance(item, str)]
+            for full in wanted:
+                if not self.allowed(full):
+                    self.refuse(full, sys._getframe(1))
+        return self.original(name, globals, locals, fromlist, level)
+
+    # meta path finder protocol
+    def find_spec(self, fullname, path=None, target=None):
+        if self.allowed(fullname):
+            return None
+        frame = sys._getframe(1)
+        while frame is not None and (
+            frame.f_code.co_filename.startswith(_IMPORT_MACHINERY)
+            or frame.f_code.co_filename == __file__
+        ):
+            frame = frame.f_back
+        if frame is not None and frame.f_globals.get("__name__") == "submission":
+            self.refuse(fullname, frame)
+        return None
+
+
+class Runner:
+    """Imports the submission and answers the requests, one reply line per request."""
+
+    def __init__(self, config: dict, reply, wire):
+        self.config, self.reply, self.wire = config, reply, wire
+        self.path = config["path"]
+        self.guard = Guard(config.get("allow", []), config.get("forbid", []))
+        self.fields_of = tuple(config.get("allow", []))
+
+    def send(self, message: dict) -> None:
+        message["violations"] = self.guard.violations
+        self.guard.violations = []
+        self.reply.write(json.dumps(message) + "\n")
+        self.reply.flush()
+
+    def run(self) -> int:
+        builtins.__import__ = self.guard
+        sys.meta_path.insert(0, self.guard)
+        module = types.ModuleType("submission")
+        module.__file__ = self.path
+        sys.modules["submission"] = module
+        try:
+            with open(self.path, encoding="utf-8") as handle:
+                source = handle.read()
+            code = compile(source, self.path, "exec", dont_inherit=True)
+        except SyntaxError as error:
+            self.send({"event": "import-failed", "error": {
+                "type": type(error).__name__, "message": str(error.msg),
+                "line": error.lineno, "offset": error.offset,
+                "text": (error.text or "").rstrip("\n")[:200]}})
+            return 0
+        try:
+            exec(code, module.__dict__)
+        except BaseException as error:  # noqa: BLE001 — everything the student raised
+            self.send({"event": "import-failed", "error": self.describe(error)})
+            return 0
+        self.send({"event": "ready"})
+        for index, request in enumerate(self.config["requests"]):
+            self.send({"event": "done", "i": index, "results": self.answer(module, request)})
+        return 0
+
+    def answer(self, module, request: dict) -> list[dict]:
+        name = request["answer"]
+        if not hasattr(module, name):
+            return [{"error": {"type": "Missing", "message": f"{name} is not defined"}}] * max(
+                1, len(request.get("cases", ())))
+        target = getattr(module, name)
+        expect_expr = request.get("expect") == "expr"
+        if request["kind"] == "value":
+            return [self.encode(lambda: target, expect_expr)]
+        return [self.encode(lambda args=args: target(*[self.wire.decode_arg(a) for a in args]),
+                            expect_expr) for args in request["cases"]]
+
+    def encode(self, produce, expect_expr: bool) -> dict:
+        try:
+            value = produce()
+        except BaseException as error:  # noqa: BLE001
+            return {"error": self.describe(error)}
+        try:
+            return {"value": self.wire.encode(value, expect_expr=expect_expr, fields_of=self.fields_of)}
+        except BaseException as error:  # noqa: BLE001 — a hostile object while reading it
+            return {"error": {"type": "BadValue", "message": f"could not read the returned value: {_text(error)}"}}
+
+    def describe(self, error: BaseException) -> dict:
+        line = None
+        for frame, lineno in traceback.walk_tb(error.__traceback__):
+            if frame.f_code.co_filename == self.path:
+                line = lineno
+        info = {"type": type(error).__name__[:80], "message": _text(error), "line": line}
+        if isinstance(error, SystemExit):
+            info["message"] = f"sys.exit({_text(error.code) if error.code is not None else ''})"
+        return info
+
+
+def _text(value) -> str:
+    try:
+        return str(value)[:500]
+    except BaseException:  # noqa: BLE001
+        return "<unprintable>"
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))

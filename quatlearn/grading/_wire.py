@@ -1,0 +1,284 @@
+"""The data that crosses the sandbox boundary: arguments in, answers out, as plain JSON.
+
+Each value is a small JSON object tagged with ``"t"``::
+
+    {"t": "float", "v": 0.5}            {"t": "float", "v": "nan"}    (also "inf", "-inf")
+    {"t": "int", "v": "3"}              {"t": "bool", "v": true}      {"t": "none"}
+    {"t": "tuple", "v": [...]}          {"t": "list", "v": [...]}     {"t": "str", "v": "..."}
+    {"t": "ndarray", "shape": [2, 4], "dtype": "float64", "v": [flat values]}
+    {"t": "expr", "v": <exprtree>}      {"t": "other", "type": "mymodule.Thing"}
+    {"t": "object", "type": "quatlearn.msgs.Quaternion", "fields": {"x": {...}, ...}}
+
+``encode`` runs in the child on whatever the student returned and never raises for a strange
+object (it reports ``other``); ``decode`` runs in the trusted parent, checks every tag and
+size, and turns the value back into Python numbers, tuples and numpy arrays. Nothing here is
+pickle or eval. Standard library only, plus numpy/sympy where the value already uses them.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import sys
+
+try:
+    from . import exprtree
+except ImportError:  # loaded by path inside the sandboxed child
+    import importlib.util
+
+    _spec = importlib.util.spec_from_file_location(
+        "_quatlearn_grading_exprtree", os.path.join(os.path.dirname(__file__), "exprtree.py")
+    )
+    exprtree = importlib.util.module_from_spec(_spec)
+    sys.modules[_spec.name] = exprtree
+    _spec.loader.exec_module(exprtree)
+
+__all__ = ["WireError", "encode", "decode", "encode_arg", "decode_arg", "MAX_ITEMS"]
+
+MAX_ITEMS = 1_000_000
+MAX_STR = 10_000
+
+
+class WireError(ValueError):
+    """A value from the child that breaks the format (the parent rejects the answer)."""
+
+
+def _number(value: float) -> dict:
+    if math.isfinite(value):
+        return {"t": "float", "v": value}
+    return {"t": "float", "v": "nan" if math.isnan(value) else ("inf" if value > 0 else "-inf")}
+
+
+def encode(value, *, expect_expr: bool = False, fields_of: tuple[str, ...] = (), _budget=None):
+    """JSON-safe description of ``value`` (child side).
+
+    ``expect_expr`` turns strings into expression trees with the safe text parser;
+    ``fields_of`` names module prefixes whose objects are sent field by field (messages).
+    """
+    budget = _budget if _budget is not None else [MAX_ITEMS]
+    budget[0] -= 1
+    if budget[0] < 0:
+        raise WireError(f"answer has more than {MAX_ITEMS} items")
+    again = lambda item: encode(item, expect_expr=expect_expr, fields_of=fields_of, _budget=budget)  # noqa: E731
+    if value is None:
+        return {"t": "none"}
+    if isinstance(value, bool):
+        return {"t": "bool", "v": bool.__bool__(value)}
+    if isinstance(value, int):
+        text = int.__repr__(value)
+        if len(text) > 400:
+            return {"t": "float", "v": "inf" if value > 0 else "-inf"}
+        return {"t": "int", "v": text}
+    if isinstance(value, float):
+        return _number(float.__float__(value))
+    if isinstance(value, complex):
+        return {"t": "complex", "re": _number(value.real), "im": _number(value.imag)}
+    if isinstance(value, str):
+        if expect_expr:
+            try:
+                return {"t": "expr", "v": exprtree.from_text(value), "from_text": True}
+            except exprtree.TreeError as error:
+                return {"t": "str", "v": str.__str__(value)[:MAX_STR], "rejected": str(error)}
+        return {"t": "str", "v": str.__str__(value)[:MAX_STR]}
+    module = type(value).__module__ or ""
+    if module.startswith("sympy"):
+        try:
+            return {"t": "expr", "v": exprtree.to_tree(value)}
+        except exprtree.TreeError as error:
+            return {"t": "other", "type": _type_name(value), "why": str(error)}
+    if module == "numpy" and "numpy" in sys.modules:
+        return _encode_numpy(value, again)
+    if isinstance(value, (tuple, list)):
+        tag = "tuple" if isinstance(value, tuple) else "list"
+        items = tuple.__iter__(value) if isinstance(value, tuple) else list.__iter__(value)
+        return {"t": tag, "v": [again(item) for item in items]}
+    if fields_of and module.startswith(fields_of):
+        return _encode_fields(value, again)
+    return {"t": "other", "type": _type_name(value)}
+
+
+def _encode_numpy(value, again):
+    import numpy as np
+
+    if isinstance(value, np.ndarray):
+        if value.dtype.kind in "biuf":
+            flat = value.astype(float).ravel().tolist()
+            if len(flat) > MAX_ITEMS:
+                raise WireError(f"array with more than {MAX_ITEMS} entries")
+            return {"t": "ndarray", "shape": list(value.shape), "dtype": str(value.dtype),
+                    "v": [item if math.isfinite(item) else _number(item)["v"] for item in flat]}
+        if value.dtype.kind == "O":
+            return {"t": "list", "v": [again(item) for item in value.tolist()]}
+        return {"t": "other", "type": f"numpy.ndarray of {value.dtype}"}
+    if isinstance(value, np.bool_):
+        return {"t": "bool", "v": bool(value)}
+    if isinstance(value, np.integer):
+        return {"t": "int", "v": str(int(value))}
+    if isinstance(value, np.floating):
+        return _number(float(value))
+    return {"t": "other", "type": _type_name(value)}
+
+
+def _encode_fields(value, again):
+    names = getattr(type(value), "__slots__", None) or list(getattr(value, "__dict__", {}))
+    fields = {}
+    for name in list(names)[:32]:
+        if isinstance(name, str) and not name.startswith("_"):
+            fields[name] = again(getattr(value, name, None))
+    return {"t": "object", "type": _type_name(value), "fields": fields}
+
+
+def _type_name(value) -> str:
+    kind = type(value)
+    return f"{kind.__module__}.{kind.__qualname__}"[:120]
+
+
+# -- arguments: parent -> child ---------------------------------------------------------------
+
+
+def encode_arg(value):
+    """An argument the parent passes to a student function: numbers, tuples, numpy arrays."""
+    if isinstance(value, bool):
+        return {"t": "bool", "v": value}
+    if isinstance(value, (int, float)):
+        return _number(float(value)) if isinstance(value, float) else {"t": "int", "v": str(value)}
+    if isinstance(value, (tuple, list)):
+        return {"t": "tuple" if isinstance(value, tuple) else "list", "v": [encode_arg(v) for v in value]}
+    if isinstance(value, str):
+        return {"t": "str", "v": value}
+    if hasattr(value, "shape") and hasattr(value, "tolist"):
+        return {"t": "ndarray", "shape": list(value.shape), "dtype": str(value.dtype),
+                "v": [float(v) for v in value.ravel().tolist()]}
+    raise TypeError(f"cannot pass a {type(value).__name__} to a submission")
+
+
+def decode_arg(data):
+    """Child side: rebuild an argument (numpy is imported only for array arguments)."""
+    tag = data["t"]
+    if tag == "ndarray":
+        import numpy as np
+
+        return np.array([_float(v) for v in data["v"]], dtype=float).reshape(data["shape"])
+    if tag in ("tuple", "list"):
+        items = [decode_arg(v) for v in data["v"]]
+        return tuple(items) if tag == "tuple" else items
+    if tag == "float":
+        return _float(data["v"])
+    if tag == "int":
+        return int(data["v"])
+    if tag == "bool":
+        return bool(data["v"])
+    if tag == "str":
+        return str(data["v"])
+    return None
+
+
+# -- answers: child -> parent -----------------------------------------------------------------
+
+
+def _float(value) -> float:
+    if isinstance(value, bool):
+        raise WireError("bool where a number was expected")
+    if isinstance(value, (int, float)):
+        return float(value)
+    if value in ("nan", "inf", "-inf"):
+        return float(value)
+    raise WireError("malformed number")
+
+
+class Other:
+    """An answer the child could not express as data (a custom object, a function...)."""
+
+    def __init__(self, type_name: str, why: str = ""):
+        self.type_name, self.why = type_name, why
+
+    def __repr__(self) -> str:
+        return f"<{self.type_name} object>"
+
+
+class Expr:
+    """A symbolic answer: a validated expression tree (not yet rebuilt with sympy)."""
+
+    def __init__(self, tree: list, from_text: bool = False):
+        exprtree.validate(tree)
+        self.tree, self.from_text = tree, from_text
+
+
+class RejectedText(str):
+    """A text answer the safe parser refused; ``reason`` says why."""
+
+    reason = ""
+
+
+class Message:
+    """An object sent field by field (e.g. a geometry_msgs message)."""
+
+    def __init__(self, type_name: str, fields: dict):
+        self.type_name, self.fields = type_name, fields
+
+    def __repr__(self) -> str:
+        return f"{self.type_name}({', '.join(f'{k}={v!r}' for k, v in self.fields.items())})"
+
+
+def decode(data, _budget=None):
+    """Parent side: a checked Python value (numbers, tuples, lists, numpy arrays, Expr, ...)."""
+    budget = _budget if _budget is not None else [MAX_ITEMS]
+    budget[0] -= 1
+    if budget[0] < 0:
+        raise WireError("answer too large")
+    if not isinstance(data, dict) or not isinstance(data.get("t"), str):
+        raise WireError("malformed answer")
+    tag = data["t"]
+    if tag == "none":
+        return None
+    if tag == "bool":
+        if not isinstance(data.get("v"), bool):
+            raise WireError("malformed bool")
+        return data["v"]
+    if tag == "int":
+        text = data.get("v")
+        if not isinstance(text, str) or len(text) > 401 or not text.lstrip("-").isdigit():
+            raise WireError("malformed int")
+        return int(text)
+    if tag == "float":
+        return _float(data.get("v"))
+    if tag == "complex":
+        return complex(decode(data["re"], budget), decode(data["im"], budget))
+    if tag == "str":
+        text = data.get("v")
+        if not isinstance(text, str):
+            raise WireError("malformed str")
+        if "rejected" in data:
+            rejected = RejectedText(text[:MAX_STR])
+            rejected.reason = str(data["rejected"])[:500]
+            return rejected
+        return text[:MAX_STR]
+    if tag in ("tuple", "list"):
+        items = data.get("v")
+        if not isinstance(items, list):
+            raise WireError("malformed sequence")
+        values = [decode(item, budget) for item in items]
+        return tuple(values) if tag == "tuple" else values
+    if tag == "ndarray":
+        import numpy as np
+
+        shape, values = data.get("shape"), data.get("v")
+        if not (isinstance(shape, list) and all(type(n) is int and n >= 0 for n in shape)):
+            raise WireError("malformed array shape")
+        if not isinstance(values, list) or len(values) != math.prod(shape) or len(values) > MAX_ITEMS:
+            raise WireError("array data does not match its shape")
+        budget[0] -= len(values)
+        return np.array([_float(v) for v in values], dtype=float).reshape(shape)
+    if tag == "expr":
+        try:
+            return Expr(data.get("v"), bool(data.get("from_text")))
+        except exprtree.TreeError as error:
+            raise WireError(f"bad expression: {error}") from None
+    if tag == "object":
+        fields = data.get("fields")
+        if not isinstance(fields, dict) or len(fields) > 32:
+            raise WireError("malformed object")
+        return Message(str(data.get("type"))[:120], {str(k)[:40]: decode(v, budget) for k, v in fields.items()})
+    if tag == "other":
+        return Other(str(data.get("type", "?"))[:120], str(data.get("why", ""))[:300])
+    raise WireError(f"unknown answer tag {tag[:20]!r}")

@@ -1,0 +1,199 @@
+"""The classic quaternion mistakes: a model of each wrong answer and the sentence that names it.
+
+A check lists the mistakes a student is likely to make on it. When an answer fails, the
+check compares it with each mistake's model; if the answer matches the model on every case
+it failed, the student is told the misconception, not just "wrong":
+
+    >>> from quatlearn import scalar
+    >>> m = swapped_product(scalar.multiply)
+    >>> m.model((0, 1, 0, 0), (0, 0, 1, 0))          # what q2 q1 gives for i j
+    (0, 0, 0, -1)
+
+Numeric models take the check's arguments and are built from quatlearn's public API (no
+formula is typed here). Symbolic models are zero-argument callables returning the wrong
+sympy expression, built from the derivations by the exercise set.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Callable
+
+__all__ = [
+    "Mistake",
+    "MESSAGES",
+    "mistake",
+    "swapped_product",
+    "norm_not_squared",
+    "conjugate_as_inverse",
+    "unnormalised_rotation",
+    "unnormalised_matrix",
+    "full_angle",
+    "degrees_in",
+    "degrees_out",
+    "xyzw_out",
+    "wxyz_out",
+    "rpy_wrong_order",
+]
+
+#: mistake name -> the sentence a student reads
+MESSAGES = {
+    "swapped-product": (
+        "terms right, order q2·q1: the quaternion product is not commutative, so "
+        "q1 q2 ≠ q2 q1 (slide 5)"
+    ),
+    "swapped-sandwich": (
+        "you computed q* P q, which rotates the other way; the rotation is P_B = q P_A q⁻¹ "
+        "(slide 10) — the product is not commutative"
+    ),
+    "norm-not-squared": (
+        "you divided by ‖q‖; the inverse is q*/‖q‖² (slide 7 prints q*/‖q‖, which is "
+        "right only when ‖q‖ = 1)"
+    ),
+    "conjugate-as-inverse": (
+        "you used the conjugate q* as the inverse; that holds only for unit quaternions — "
+        "for a non-unit q, q⁻¹ = q*/‖q‖² (slide 7)"
+    ),
+    "full-angle": (
+        "you used the full angle; a rotation quaternion uses the half angle, "
+        "cos(β/2) + sin(β/2)·a (slide 8)"
+    ),
+    "degrees": (
+        "the angles are in radians; your answer treats them as degrees "
+        "(no math.radians / math.degrees is needed)"
+    ),
+    "xyzw-order": (
+        "components in (x, y, z, w) order; the slides and quatlearn write (w, x, y, z), "
+        "w first (tf and ROS messages are the ones that put w last)"
+    ),
+    "wxyz-order": (
+        "components in (w, x, y, z) order; tf::Quaternion and geometry_msgs/Quaternion "
+        "take (x, y, z, w), w last"
+    ),
+    "rpy-order": (
+        "the factors are composed in the wrong order: q = q_z(yaw) q_y(pitch) q_x(roll) "
+        "(slide 13, tf's setRPY), not q_x q_y q_z"
+    ),
+}
+
+
+@dataclass(frozen=True)
+class Mistake:
+    """A named misconception, what it produces (``model``) and what to tell the student."""
+
+    name: str
+    message: str
+    model: Callable
+
+
+def mistake(name: str, model: Callable, message: str | None = None) -> Mistake:
+    """The catalogued mistake ``name`` with its standard message (or ``message``)."""
+    return Mistake(name, message or MESSAGES[name], model)
+
+
+def _sandwich(q, v):
+    from quatlearn import scalar
+
+    product = scalar.multiply(scalar.multiply(q, (0.0, *v)), scalar.conjugate(q))
+    return tuple(product[1:])
+
+
+def swapped_product(reference: Callable) -> Mistake:
+    """``reference(q, p)`` where ``reference(p, q)`` was asked for."""
+    return mistake("swapped-product", lambda p, q, *rest: reference(q, p, *rest))
+
+
+def norm_not_squared() -> Mistake:
+    """The slide-7 erratum: ``q*/‖q‖`` (which is ``normalize(conjugate(q))``)."""
+    from quatlearn import scalar
+
+    return mistake("norm-not-squared", lambda q: scalar.normalize(scalar.conjugate(q)))
+
+
+def conjugate_as_inverse() -> Mistake:
+    """``q*`` returned as the inverse of a non-unit ``q``."""
+    from quatlearn import scalar
+
+    return mistake("conjugate-as-inverse", lambda q: scalar.conjugate(q))
+
+
+def unnormalised_rotation() -> Mistake:
+    """``q v q*`` for a non-unit ``q`` (the vector comes out scaled by ‖q‖²)."""
+    return mistake("conjugate-as-inverse", _sandwich)
+
+
+def unnormalised_matrix() -> Mistake:
+    """The matrix of ``v ↦ q v q*`` without the division by ‖q‖²."""
+
+    def model(q):
+        columns = [_sandwich(q, axis) for axis in ((1.0, 0, 0), (0, 1.0, 0), (0, 0, 1.0))]
+        return tuple(tuple(column[row] for column in columns) for row in range(3))
+
+    return mistake("conjugate-as-inverse", model)
+
+
+def full_angle(reference: Callable, angles: tuple[int, ...]) -> Mistake:
+    """``reference`` with the angle arguments at positions ``angles`` doubled (β for β/2)."""
+
+    def model(*args):
+        return reference(*(2 * a if i in angles else a for i, a in enumerate(args)))
+
+    return mistake("full-angle", model)
+
+
+def degrees_in(reference: Callable, angles: tuple[int, ...]) -> Mistake:
+    """``reference`` as if the radian arguments at ``angles`` had been given in degrees."""
+
+    def model(*args):
+        return reference(*(math.radians(a) if i in angles else a for i, a in enumerate(args)))
+
+    return mistake("degrees", model)
+
+
+def degrees_out(reference: Callable, pick: Callable = None) -> Mistake:
+    """``reference`` with its angle output(s) in degrees; ``pick`` maps the output to the
+    angles (default: every number)."""
+
+    def model(*args):
+        result = reference(*args)
+        if pick is not None:
+            return pick(result, math.degrees)
+        if isinstance(result, (tuple, list)):
+            return tuple(math.degrees(a) for a in result)
+        return math.degrees(result)
+
+    return mistake("degrees", model)
+
+
+def xyzw_out(reference: Callable) -> Mistake:
+    """``reference``'s quaternion returned as ``(x, y, z, w)``."""
+
+    def model(*args):
+        w, x, y, z = reference(*args)
+        return (x, y, z, w)
+
+    return mistake("xyzw-order", model)
+
+
+def wxyz_out(reference: Callable) -> Mistake:
+    """An ``(x, y, z, w)`` result returned as ``(w, x, y, z)`` (the tf-layer mistake)."""
+
+    def model(*args):
+        x, y, z, w = reference(*args)
+        return (w, x, y, z)
+
+    return mistake("wxyz-order", model)
+
+
+def rpy_wrong_order() -> Mistake:
+    """``q_x(roll) q_y(pitch) q_z(yaw)`` instead of ``q_z(yaw) q_y(pitch) q_x(roll)``."""
+    from quatlearn import scalar
+
+    def model(roll, pitch, yaw):
+        qx = scalar.from_axis_angle((1.0, 0.0, 0.0), roll)
+        qy = scalar.from_axis_angle((0.0, 1.0, 0.0), pitch)
+        qz = scalar.from_axis_angle((0.0, 0.0, 1.0), yaw)
+        return scalar.multiply(scalar.multiply(qx, qy), qz)
+
+    return mistake("rpy-order", model)

@@ -1,0 +1,202 @@
+"""Grading results as records, and their exports: Gradescope ``results.json``, gradebook CSV.
+
+    result = SubmissionResult("alice", "01-fundamentals", checks=[CheckResult(...)])
+    data = to_gradescope(result)      # validated against GRADESCOPE_SCHEMA
+    write_gradebook(path, [result])
+
+The schema follows Gradescope's autograder specification (top-level ``score``,
+``execution_time``, ``output``, ``visibility``, ``stdout_visibility``, ``extra_data``,
+``tests[]`` with ``name``, ``score``, ``max_score``, ``status``, ``output``, ``visibility``,
+``tags``, ``number``, ``extra_data``).
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import os
+import tempfile
+from dataclasses import dataclass, field
+
+__all__ = [
+    "CheckResult",
+    "SubmissionResult",
+    "GRADESCOPE_SCHEMA",
+    "to_gradescope",
+    "validate_gradescope",
+    "write_json",
+    "write_gradebook",
+    "crash_result",
+]
+
+_VISIBILITY = ["hidden", "after_due_date", "after_published", "visible"]
+
+GRADESCOPE_SCHEMA = {
+    "$schema": "https://json-schema.org/draft/2020-12/schema",
+    "title": "Gradescope autograder results.json",
+    "type": "object",
+    "properties": {
+        "score": {"type": "number"},
+        "execution_time": {"type": "number", "minimum": 0},
+        "output": {"type": "string"},
+        "output_format": {"enum": ["text", "html", "simple_format", "md", "ansi"]},
+        "visibility": {"enum": _VISIBILITY},
+        "stdout_visibility": {"enum": _VISIBILITY},
+        "extra_data": {"type": "object"},
+        "tests": {
+            "type": "array",
+            "items": {
+                "type": "object",
+                "properties": {
+                    "name": {"type": "string"},
+                    "score": {"type": "number", "minimum": 0},
+                    "max_score": {"type": "number", "minimum": 0},
+                    "status": {"enum": ["passed", "failed"]},
+                    "output": {"type": "string"},
+                    "output_format": {"enum": ["text", "html", "simple_format", "md", "ansi"]},
+                    "visibility": {"enum": _VISIBILITY},
+                    "number": {"type": "string"},
+                    "tags": {"type": "array", "items": {"type": "string"}},
+                    "extra_data": {"type": "object"},
+                },
+                "required": ["name", "score", "max_score", "status", "output", "visibility"],
+                "additionalProperties": False,
+            },
+        },
+    },
+    "required": ["score", "tests"],
+    "additionalProperties": False,
+}
+
+
+@dataclass
+class CheckResult:
+    """One scored check (one ``tests[]`` entry)."""
+
+    name: str
+    score: float
+    max_score: float
+    output: str = ""
+    hidden: bool = False
+    #: "equivalent" checks that could not be decided, reference imports, grader trouble
+    flags: tuple[str, ...] = ()
+    #: the classic mistake recognised, if any (e.g. "swapped-product")
+    mistake: str = ""
+
+    @property
+    def passed(self) -> bool:
+        return self.score >= self.max_score - 1e-9
+
+
+@dataclass
+class SubmissionResult:
+    """Every check of one submission, plus what happened while running it."""
+
+    submission: str
+    set_name: str
+    checks: list[CheckResult] = field(default_factory=list)
+    output: str = ""
+    student_output: str = ""
+    seconds: float = 0.0
+    sandbox: str = ""
+    #: set when the grader could not run this submission at all (not the student's fault)
+    grader_error: str = ""
+
+    @property
+    def score(self) -> float:
+        return round(sum(c.score for c in self.checks), 4)
+
+    @property
+    def max_score(self) -> float:
+        return round(sum(c.max_score for c in self.checks), 4)
+
+    @property
+    def flags(self) -> tuple[str, ...]:
+        return tuple(sorted({flag for c in self.checks for flag in c.flags}))
+
+    def public(self) -> list[CheckResult]:
+        return [c for c in self.checks if not c.hidden]
+
+
+def to_gradescope(result: SubmissionResult, *, hidden_visibility: str = "after_due_date") -> dict:
+    """The Gradescope ``results.json`` document for ``result`` (validated)."""
+    tests = []
+    for number, check in enumerate(result.checks, 1):
+        entry = {
+            "name": check.name,
+            "number": str(number),
+            "score": round(check.score, 4),
+            "max_score": round(check.max_score, 4),
+            "status": "passed" if check.passed else "failed",
+            "output": check.output,
+            "visibility": hidden_visibility if check.hidden else "visible",
+            "tags": ["hidden" if check.hidden else "public", *check.flags],
+        }
+        if check.mistake:
+            entry["extra_data"] = {"mistake": check.mistake}
+        tests.append(entry)
+    output = result.output
+    if result.student_output:
+        output += "\n\nYour program printed:\n" + result.student_output
+    data = {
+        "score": result.score,
+        "execution_time": round(result.seconds, 3),
+        "output": output.strip(),
+        "visibility": "visible",
+        "stdout_visibility": "hidden",
+        "extra_data": {"set": result.set_name, "submission": result.submission,
+                       "max_score": result.max_score, "flags": list(result.flags),
+                       "sandbox": result.sandbox},
+        "tests": tests,
+    }
+    validate_gradescope(data)
+    return data
+
+
+def validate_gradescope(data: dict) -> None:
+    """Raise ``jsonschema.ValidationError`` if ``data`` breaks the schema (skipped, with the
+    structural checks below still made, where jsonschema is not installed)."""
+    try:
+        import jsonschema
+    except ImportError:
+        if not isinstance(data.get("score"), (int, float)) or not isinstance(data.get("tests"), list):
+            raise ValueError("results.json needs a numeric 'score' and a 'tests' list") from None
+        return
+    jsonschema.validate(data, GRADESCOPE_SCHEMA)
+
+
+def crash_result(submission: str, set_name: str, message: str) -> dict:
+    """A results.json for a submission the grader could not grade at all (always valid)."""
+    data = {"score": 0.0, "output": message, "visibility": "visible", "tests": [],
+            "extra_data": {"set": set_name, "submission": submission, "flags": ["grader-error"]}}
+    validate_gradescope(data)
+    return data
+
+
+def write_json(path: str, data: dict) -> None:
+    """Write ``data`` to ``path`` atomically (a reader never sees half a file)."""
+    directory = os.path.dirname(os.path.abspath(path))
+    os.makedirs(directory, exist_ok=True)
+    handle, temporary = tempfile.mkstemp(dir=directory, prefix=".results-", suffix=".json")
+    with os.fdopen(handle, "w", encoding="utf-8") as out:
+        json.dump(data, out, indent=2)
+        out.write("\n")
+    os.replace(temporary, path)
+
+
+def write_gradebook(path: str, results: list[SubmissionResult]) -> None:
+    """``gradebook.csv``: one row per submission, a column per check, sorted by name."""
+    names: list[str] = []
+    for result in results:
+        for check in result.checks:
+            if check.name not in names:
+                names.append(check.name)
+    with open(path, "w", newline="", encoding="utf-8") as handle:
+        writer = csv.writer(handle)
+        writer.writerow(["submission", "score", "max_score", "percent", "flags", *names])
+        for result in sorted(results, key=lambda r: r.submission):
+            by_name = {c.name: c.score for c in result.checks}
+            percent = 100 * result.score / result.max_score if result.max_score else 0.0
+            flags = " ".join(result.flags) or ("grader-error" if result.grader_error else "")
+            writer.writerow([result.submission, f"{result.score:g}", f"{result.max_score:g}",
+                             f"{percent:.1f}", flags, *(f"{by_name.get(n, 0):g}" for n in names)])

@@ -1,0 +1,522 @@
+"""Run one submission in a sandboxed child and collect its answers as data.
+
+The trusted process never imports student code. ``run_submission`` copies the submission
+into a fresh scratch directory, starts ``_child.py`` (a supervisor that forks the worker; see
+that module and ``_sandbox`` for the isolation), sends it the requests (which answer to
+read, with which arguments), and reads one JSON reply per request. Each request has its own
+wall-clock limit: when it runs over, or the worker dies (``os._exit``, a signal, the memory
+limit), that request is marked and a fresh child carries on with the next one, so that one
+bad function does not cost the other checks. The student's printed output is captured and
+capped; it is never parsed.
+
+    outcome = run_submission(Submission.from_source("def f(): return 1\\n"),
+                             [Request("f", "call", cases=[[]])], limits=Limits(timeout=3))
+    outcome.replies[0].results[0].value    # -> 1
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import selectors
+import shutil
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+from dataclasses import dataclass, field
+
+from . import _sandbox, _wire
+from ._sandbox import Limits
+
+__all__ = ["Limits", "Request", "CaseResult", "Reply", "RunOutcome", "Submission", "run_submission"]
+
+CHILD = os.path.join(os.path.dirname(os.path.abspath(__file__)), "_child.py")
+#: bytes of printed output kept per submission (the rest is counted, not stored)
+OUTPUT_CAP = 64 * 1024
+#: bytes of reply data accepted per child before the grader stops reading it
+REPLY_CAP = 64 * 1024 * 1024
+#: libraries imported in the child before privileges drop (and before the import deadline)
+PRELOAD = ("numpy", "numpy.linalg", "numpy.random", "sympy")
+#: seconds the supervisor gets to clean up after the grader's stop signal
+GRACE = 2.0
+
+_THREAD_ENV = {name: "1" for name in (
+    "OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS", "NUMEXPR_NUM_THREADS",
+    "VECLIB_MAXIMUM_THREADS", "NUMBA_NUM_THREADS")}
+
+
+@dataclass(frozen=True)
+class Request:
+    """Read ``answer`` from the submission: its value (``kind="value"``), or call it once per
+    case (``kind="call"``) with the case's arguments. ``expect="expr"`` lets text answers be
+    parsed (safely) into expressions."""
+
+    answer: str
+    kind: str = "call"
+    cases: list = field(default_factory=list)
+    expect: str = "any"
+
+    def to_json(self) -> dict:
+        return {"answer": self.answer, "kind": self.kind, "expect": self.expect,
+                "cases": [[_wire.encode_arg(arg) for arg in args] for args in self.cases]}
+
+
+@dataclass(frozen=True)
+class CaseResult:
+    """What one call (or one read) produced: a decoded value, or an error description."""
+
+    value: object = None
+    error: dict | None = None
+
+    @property
+    def ok(self) -> bool:
+        return self.error is None
+
+
+@dataclass
+class Reply:
+    """All case results of one request, or why there are none (timeout, crash)."""
+
+    results: list[CaseResult] = field(default_factory=list)
+    failure: str = ""
+    violations: list[dict] = field(default_factory=list)
+
+
+@dataclass
+class RunOutcome:
+    """Everything the child told us, plus what happened to it."""
+
+    replies: list[Reply]
+    import_error: str = ""
+    import_error_info: dict | None = None
+    violations: list[dict] = field(default_factory=list)
+    output: str = ""
+    output_bytes: int = 0
+    events: list[str] = field(default_factory=list)
+    sandbox: str = ""
+    seconds: float = 0.0
+    children: int = 0
+    descendants_killed: int = 0
+
+
+@dataclass(frozen=True)
+class Submission:
+    """Python source to grade; ``line_map`` turns a line of ``source`` into the student's own
+    place (e.g. "cell 3, line 2" for a notebook); ``extra_files`` are helper modules;
+    ``problem`` says why there is nothing to run (e.g. a notebook that is not valid JSON)."""
+
+    source: str
+    name: str = "submission"
+    line_map: tuple[str, ...] = ()
+    extra_files: tuple[tuple[str, str], ...] = ()
+    problem: str = ""
+
+    @classmethod
+    def from_source(cls, source: str, name: str = "submission") -> Submission:
+        return cls(source, name)
+
+    def place(self, line: int | None) -> str:
+        if not line:
+            return ""
+        if self.line_map and 0 < line <= len(self.line_map):
+            return self.line_map[line - 1]
+        return f"line {line}"
+
+
+def run_submission(
+    submission: Submission,
+    requests: list[Request],
+    *,
+    limits: Limits = Limits(),
+    allow: tuple[str, ...] = (),
+    forbid: tuple[str, ...] = (),
+    preload: tuple[str, ...] = PRELOAD,
+    slot: int = 0,
+) -> RunOutcome:
+    """Run ``submission`` in the sandbox and return the decoded replies to ``requests``."""
+    started = time.monotonic()
+    uid = _sandbox.slot_uid(slot) if _sandbox.mode() == "full" else None
+    outcome = RunOutcome(replies=[Reply() for _ in requests], sandbox=_sandbox.describe(limits, uid))
+    private = tempfile.mkdtemp(prefix="quatlearn-grader-")
+    scratch = tempfile.mkdtemp(prefix="quatlearn-scratch-")
+    try:
+        path = _prepare_scratch(scratch, submission, uid)
+        collected = _Output()
+        first = 0
+        while first < len(requests):
+            config = {
+                "path": path, "scratch": scratch, "uid": uid, "allow": list(allow),
+                "forbid": list(forbid), "preload": list(preload),
+                "limits": {**limits.__dict__, "cpu_seconds": _cpu_budget(limits, len(requests) - first)},
+                "env": _child_env(scratch), "apply_limits": _sandbox.mode() != "timeout-only",
+                "requests": [r.to_json() for r in requests[first:]],
+            }
+            config_path = os.path.join(private, "config.json")
+            with open(config_path, "w", encoding="utf-8") as handle:
+                json.dump(config, handle)
+            step = _Child(config_path, scratch, collected, limits.timeout).run()
+            outcome.children += 1
+            outcome.descendants_killed += step.status.get("descendants_killed", 0)
+            next_first = _absorb(step, first, outcome, requests, limits, submission)
+            if next_first is None:
+                break
+            first = next_first
+    finally:
+        shutil.rmtree(scratch, ignore_errors=True)
+        shutil.rmtree(private, ignore_errors=True)
+        if uid is not None:
+            _sweep_uid(uid)
+    outcome.output, outcome.output_bytes = collected.text(), collected.total
+    outcome.seconds = time.monotonic() - started
+    return outcome
+
+
+def _cpu_budget(limits: Limits, requests: int) -> int:
+    return int(limits.timeout * (requests + 1)) + 5
+
+
+def _child_env(scratch: str) -> dict:
+    return {
+        "PATH": "/usr/local/bin:/usr/bin:/bin", "HOME": scratch, "TMPDIR": scratch,
+        "LANG": "C.UTF-8", "LC_ALL": "C.UTF-8", "USER": "student", "LOGNAME": "student",
+        "PYTHONHASHSEED": "0", "PYTHONDONTWRITEBYTECODE": "1", "MPLBACKEND": "Agg",
+        **_THREAD_ENV,
+    }
+
+
+def _prepare_scratch(scratch: str, submission: Submission, uid: int | None) -> str:
+    path = os.path.join(scratch, "submission.py")
+    with open(path, "w", encoding="utf-8") as handle:
+        handle.write(submission.source)
+    for name, text in submission.extra_files:
+        with open(os.path.join(scratch, os.path.basename(name)), "w", encoding="utf-8") as handle:
+            handle.write(text)
+    if uid is not None:
+        for entry in [scratch, *(os.path.join(scratch, n) for n in os.listdir(scratch))]:
+            os.chown(entry, uid, uid)
+    return path
+
+
+def _sweep_uid(uid: int) -> None:
+    for _ in range(100):
+        left = _sandbox.processes_of_uid(uid)
+        if not left:
+            return
+        _sandbox.kill_pids(left)
+        time.sleep(0.01)
+
+
+class _Output:
+    """Captured stdout/stderr of every child of one submission, capped at OUTPUT_CAP."""
+
+    def __init__(self):
+        self.kept = bytearray()
+        self.total = 0
+
+    def add(self, chunk: bytes) -> None:
+        self.total += len(chunk)
+        room = OUTPUT_CAP - len(self.kept)
+        if room > 0:
+            self.kept += chunk[:room]
+
+    def text(self) -> str:
+        text = self.kept.decode("utf-8", errors="replace")
+        if self.total > OUTPUT_CAP:
+            text += f"\n[output truncated: {self.total:,} bytes printed, first {OUTPUT_CAP // 1024} KB kept]"
+        return text
+
+
+@dataclass
+class _Step:
+    messages: list[dict]
+    status: dict
+    timed_out_at: int | None  # request index in this child's list; -1 while importing
+    progress: int  # requests answered (-1: the import never finished)
+    bad_lines: int
+    overflow: bool
+
+
+class _Child:
+    """One supervisor + worker; reads replies with a per-request deadline."""
+
+    def __init__(self, config_path: str, scratch: str, output: _Output, timeout: float):
+        self.config_path, self.scratch, self.output, self.timeout = config_path, scratch, output, timeout
+
+    def run(self) -> _Step:
+        status_r, status_w = os.pipe()
+        reply_r, reply_w = os.pipe()
+        out_r, out_w = os.pipe()
+        kwargs = {"start_new_session": True} if os.name == "posix" else {
+            "creationflags": getattr(subprocess, "CREATE_NEW_PROCESS_GROUP", 0)}
+        try:
+            process = subprocess.Popen(
+                [sys.executable, "-I", CHILD, self.config_path, str(status_w), str(reply_w)],
+                stdin=subprocess.DEVNULL, stdout=out_w, stderr=out_w, cwd=self.scratch,
+                pass_fds=(status_w, reply_w), close_fds=True,
+                env={**_child_env(self.scratch), "PATH": os.environ.get("PATH", "/usr/bin:/bin")},
+                **kwargs,
+            )
+        finally:
+            for fd in (status_w, reply_w, out_w):
+                os.close(fd)
+        messages, buffers = [], {reply_r: bytearray(), status_r: bytearray()}
+        received, bad_lines, overflow = 0, 0, False
+        progress, timed_out_at = -1, None  # request in progress; -1 while importing
+        deadline = time.monotonic() + self.timeout + _startup_allowance()
+        selector = selectors.DefaultSelector()
+        for fd in (status_r, reply_r, out_r):
+            os.set_blocking(fd, False)
+            selector.register(fd, selectors.EVENT_READ)
+        open_fds = {status_r, reply_r, out_r}
+        try:
+            while open_fds - {out_r} and timed_out_at is None:
+                wait = deadline - time.monotonic()
+                if wait <= 0:
+                    timed_out_at = progress
+                    self._stop(process)
+                    break
+                for key, _ in selector.select(timeout=min(wait, 0.5)):
+                    fd = key.fd
+                    try:
+                        chunk = os.read(fd, 1 << 16)
+                    except BlockingIOError:
+                        continue
+                    if not chunk:
+                        selector.unregister(fd)
+                        open_fds.discard(fd)
+                        continue
+                    if fd == out_r:
+                        self.output.add(chunk)
+                        continue
+                    if fd == reply_r:
+                        received += len(chunk)
+                        if received > REPLY_CAP:
+                            overflow, timed_out_at = True, progress
+                            self._stop(process)
+                            break
+                    buffers[fd] += chunk
+                    if fd == reply_r:
+                        for line in _lines(buffers[fd]):
+                            message = _parse(line)
+                            if message is None:
+                                bad_lines += 1
+                                continue
+                            messages.append(message)
+                            event, index = message.get("event"), message.get("i")
+                            if (event == "ready" and progress == -1) or (
+                                event == "done" and index == progress
+                            ):
+                                progress += 1
+                                deadline = time.monotonic() + self.timeout
+            self._drain(selector, open_fds, out_r)
+        finally:
+            selector.close()
+            self._finish(process)
+            buffers[status_r] += _read_rest(status_r)
+            for fd in (status_r, reply_r, out_r):
+                try:
+                    os.close(fd)
+                except OSError:
+                    pass
+        status = _parse(bytes(buffers[status_r]).strip()) or {}
+        return _Step(messages, status, timed_out_at, progress, bad_lines, overflow)
+
+    def _stop(self, process: subprocess.Popen) -> None:
+        """Wall-clock kill: ask the supervisor to kill its tree, then kill the whole group."""
+        try:
+            process.send_signal(signal.SIGTERM)
+            process.wait(GRACE)
+        except (subprocess.TimeoutExpired, OSError):
+            pass
+        _kill_group(process)
+
+    def _drain(self, selector, open_fds, out_r) -> None:
+        """Read what is left of the output pipe for a moment after the child is done."""
+        end = time.monotonic() + 0.5
+        while out_r in open_fds and time.monotonic() < end:
+            ready = selector.select(timeout=0.05)
+            if not ready:
+                continue
+            try:
+                chunk = os.read(out_r, 1 << 16)
+            except BlockingIOError:
+                continue
+            if not chunk:
+                open_fds.discard(out_r)
+            self.output.add(chunk)
+
+    @staticmethod
+    def _finish(process: subprocess.Popen) -> None:
+        try:
+            process.wait(GRACE + 1)
+        except subprocess.TimeoutExpired:
+            _kill_group(process)
+            process.wait()
+
+
+def _read_rest(fd: int) -> bytes:
+    data = bytearray()
+    while True:
+        try:
+            chunk = os.read(fd, 1 << 16)
+        except (BlockingIOError, OSError):
+            return bytes(data)
+        if not chunk:
+            return bytes(data)
+        data += chunk
+
+
+def _kill_group(process: subprocess.Popen) -> None:
+    if os.name == "posix":
+        try:
+            os.killpg(process.pid, signal.SIGKILL)
+        except OSError:
+            pass
+    try:
+        process.kill()
+    except OSError:
+        pass
+
+
+def _startup_allowance() -> float:
+    """Extra seconds for the interpreter to start before the import deadline counts."""
+    return 2.0
+
+
+def _lines(buffer: bytearray):
+    while True:
+        end = buffer.find(b"\n")
+        if end < 0:
+            return
+        line = bytes(buffer[:end])
+        del buffer[: end + 1]
+        yield line
+
+
+def _parse(line: bytes):
+    try:
+        message = json.loads(line)
+    except (ValueError, UnicodeDecodeError, RecursionError):
+        return None
+    return message if isinstance(message, dict) else None
+
+
+# -- turning a child's messages into replies ----------------------------------------------------
+
+
+def _absorb(step: _Step, first: int, outcome: RunOutcome, requests, limits: Limits, submission):
+    """Record one child's replies; return the index of the next request to run, or None."""
+    ready = False
+    for message in step.messages:
+        violations = message.get("violations")
+        if isinstance(violations, list):
+            outcome.violations.extend(v for v in violations[:20] if isinstance(v, dict))
+        event = message.get("event")
+        if event == "ready":
+            ready = True
+        elif event == "import-failed" and not ready:
+            info = message.get("error") if isinstance(message.get("error"), dict) else {}
+            _fail_all(outcome, first, import_message(info, limits, submission), info)
+            return None
+        elif event == "done" and ready:
+            index = message.get("i")
+            if not isinstance(index, int) or not 0 <= index < len(requests) - first:
+                continue
+            reply = outcome.replies[first + index]
+            if reply.results or reply.failure:
+                continue  # the first answer counts; a forged repeat does not
+            reply.results = _decode_results(message.get("results"), requests[first + index])
+            if isinstance(violations, list):
+                reply.violations = [v for v in violations[:20] if isinstance(v, dict)]
+    if step.timed_out_at is not None:
+        what = "returned too much data" if step.overflow else f"timed out after {limits.timeout:g} s"
+        if step.timed_out_at < 0:
+            _fail_all(outcome, first, f"{what} while importing the submission", {"type": "Timeout"})
+            return None
+        index = first + step.timed_out_at
+        if index >= len(requests):
+            outcome.events.append(f"the process did not exit after answering; {what} and was killed")
+            return None
+        outcome.replies[index].failure = what
+        outcome.events.append(f"{requests[index].answer}: {what}")
+        return index + 1
+    done = first + step.progress if ready else first
+    if done >= len(requests):
+        return None
+    death = _death(step.status, limits)
+    if not ready:
+        _fail_all(outcome, first, f"{death} while importing the submission", {"type": "Crash"})
+        return None
+    outcome.replies[done].failure = death
+    outcome.events.append(f"{requests[done].answer}: {death}")
+    return done + 1
+
+
+def _fail_all(outcome: RunOutcome, first: int, message: str, info: dict) -> None:
+    outcome.import_error, outcome.import_error_info = message, info
+    for reply in outcome.replies[first:]:
+        if not reply.results and not reply.failure:
+            reply.failure = message
+
+
+def _decode_results(raw, request: Request) -> list[CaseResult]:
+    expected = 1 if request.kind == "value" else len(request.cases)
+    if not isinstance(raw, list) or len(raw) != expected:
+        return [CaseResult(error={"type": "Protocol", "message": "the answer channel was tampered with"})] * expected
+    results = []
+    for item in raw:
+        if isinstance(item, dict) and isinstance(item.get("error"), dict):
+            results.append(CaseResult(error=_clean_error(item["error"])))
+            continue
+        try:
+            results.append(CaseResult(value=_wire.decode(item.get("value") if isinstance(item, dict) else None)))
+        except (_wire.WireError, TypeError, ValueError, KeyError) as error:
+            results.append(CaseResult(error={"type": "BadValue", "message": str(error)[:300]}))
+    return results
+
+
+def _clean_error(error: dict) -> dict:
+    line = error.get("line")
+    return {
+        "type": str(error.get("type", "Error"))[:80],
+        "message": str(error.get("message", ""))[:500],
+        "line": line if isinstance(line, int) else None,
+    }
+
+
+def _death(status: dict, limits: Limits) -> str:
+    """Why a worker ended without answering, in words a student can act on."""
+    number = status.get("signal")
+    if isinstance(number, int):
+        if number == getattr(signal, "SIGXCPU", -1):
+            return "exceeded the CPU time limit"
+        if number == getattr(signal, "SIGXFSZ", -1):
+            return f"exceeded the file size limit ({limits.file_mb} MB)"
+        try:
+            name = signal.Signals(number).name
+        except ValueError:
+            name = f"signal {number}"
+        return f"the process was killed by {name}"
+    code = status.get("code")
+    if isinstance(code, int):
+        return f"the process exited with code {code} (os._exit or a crash) before answering"
+    return "the process ended before answering"
+
+
+def import_message(info: dict, limits: Limits, submission: Submission) -> str:
+    """"SyntaxError at line 12: invalid syntax" and the like, for an import that failed."""
+    kind = str(info.get("type", "Error"))
+    line = info.get("line") if isinstance(info.get("line"), int) else None
+    place = submission.place(line)
+    message = str(info.get("message", ""))
+    if kind in ("SyntaxError", "IndentationError", "TabError"):
+        text = f"{kind} at {place}: {message}" if place else f"{kind}: {message}"
+        if info.get("text"):
+            text += f"\n    {str(info['text']).strip()}"
+        return text
+    if kind == "MemoryError":
+        return f"exceeded the memory limit ({limits.memory_mb} MB) while importing the submission"
+    where = f" at {place}" if place else ""
+    return f"importing the submission raised {kind}{where}: {message}"
