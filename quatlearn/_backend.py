@@ -7,7 +7,8 @@ the generated source when that is writable, else in numba's user cache directory
 where neither is writable the kernel is compiled without a cache instead of failing.
 
 Batches of at least :data:`PARALLEL_THRESHOLD` rows use the ``prange`` kernels; smaller
-ones the serial kernels, whose call overhead is lower.
+ones the serial kernels, whose call overhead is lower. Kernels are compiled with
+``fastmath={"contract"}`` only (see :data:`FASTMATH`).
 """
 
 from __future__ import annotations
@@ -19,6 +20,9 @@ from types import ModuleType
 #: rows from which the parallel kernels pay for their thread start-up (measured in benchmarks/)
 PARALLEL_THRESHOLD = 20_000
 ENVIRONMENT_VARIABLE = "QUATLEARN_BACKEND"
+#: LLVM may fuse a*b + c into one FMA (fewer roundings, vectorises); NaN, inf and signed
+#: zeros keep their IEEE meaning, so no other fast-math flag is allowed
+FASTMATH = {"contract"}
 BACKENDS = ("numba", "numpy")
 
 
@@ -56,7 +60,8 @@ def numba_kernel(function: str, parallel: bool):
     from ._generated import batched_numba
 
     source = getattr(batched_numba, f"{function}_{'parallel' if parallel else 'serial'}")
+    options = {"parallel": parallel, "fastmath": FASTMATH}
     try:
-        return numba.njit(cache=True, parallel=parallel)(source)
+        return numba.njit(cache=True, **options)(source)
     except RuntimeError:  # numba found no writable cache directory
-        return numba.njit(cache=False, parallel=parallel)(source)
+        return numba.njit(cache=False, **options)(source)

@@ -1,77 +1,71 @@
 """Shape checks, broadcasting, allocation and backend dispatch for the batched API.
 
 :func:`apply` runs one generated function over arrays: it checks every argument's
-last axis against the generated signature, broadcasts the leading axes, picks the
-dtype (float32 stays float32, everything else becomes float64), allocates ``out``
-(or checks the caller's), and calls the NumPy or Numba kernel. A division by zero in
-a kernel becomes a ValueError that names the argument and the first bad index.
+trailing shape against the generated signature, broadcasts the leading axes, picks the
+dtype (float32 stays float32, everything else becomes float64), allocates ``out`` (or
+checks the caller's), and calls the Numba or NumPy kernel. A division by zero inside a
+kernel becomes a ValueError that names the argument and the first bad index.
+
+The common case — float arrays of equal leading shape — takes a short path: at N ≈ 1000
+the Python around the kernel costs about as much as the kernel itself.
 """
 
 from __future__ import annotations
+
+import math
 
 import numpy as np
 
 from . import _backend
 from ._generated.signatures import SIGNATURES
 
-#: how each argument is described in error messages: (trailing shape, meaning)
-_DESCRIPTION = {
-    4: ("(..., 4)", "(w, x, y, z) order"),
-    3: ("(..., 3)", "(x, y, z)"),
-    9: ("(..., 3, 3)", "rotation matrices"),
-    0: ("(...)", "numbers"),
-}
+_FLOATS = (np.dtype(np.float64), np.dtype(np.float32))
+#: trailing shape of an argument with this many components (0: a scalar, 9: a 3×3 matrix)
+_TRAILING = {0: (), 3: (3,), 4: (4,), 9: (3, 3)}
+_DESCRIPTION = {4: "(..., 4), (w, x, y, z) order", 3: "(..., 3), (x, y, z)",
+                9: "(..., 3, 3), rotation matrices", 0: "(...), numbers"}
 
 
 def _as_array(function: str, name: str, value, size: int) -> np.ndarray:
-    try:
-        array = np.asarray(value)
-    except (TypeError, ValueError) as error:  # ragged nested lists
-        raise ValueError(f"{function}(): {name} must be an array of numbers; {error}") from None
-    if array.dtype.kind not in "fiu":
-        if array.dtype.kind == "b" or array.dtype == object or array.dtype.kind in "USV":
-            raise ValueError(
-                f"{function}(): {name} must hold real numbers; got dtype {array.dtype}"
-            )
-        raise ValueError(f"{function}(): {name} must hold real numbers; got {array.dtype}")
-    trailing = {4: (4,), 3: (3,), 9: (3, 3), 0: ()}[size]
-    if trailing and array.shape[-len(trailing) :] != trailing:
-        shape, meaning = _DESCRIPTION[size]
+    """``value`` as a float array with the trailing shape ``size`` asks for, or a ValueError."""
+    if not (isinstance(value, np.ndarray) and value.dtype in _FLOATS):
+        try:
+            value = np.asarray(value)
+        except (TypeError, ValueError) as error:  # ragged nested sequences
+            raise ValueError(f"{function}(): {name} must be an array of numbers; {error}") from None
+        if value.dtype.kind not in "fiu":
+            raise ValueError(f"{function}(): {name} must hold real numbers; got dtype {value.dtype}")
+        if value.dtype not in _FLOATS:
+            value = value.astype(np.float64)
+    trailing = _TRAILING[size]
+    if trailing and value.shape[-len(trailing):] != trailing:
         raise ValueError(
-            f"{function}(): {name} must have shape {shape}, {meaning}; got {array.shape}"
+            f"{function}(): {name} must have shape {_DESCRIPTION[size]}; got {value.shape}"
         )
-    return array
-
-
-def _float_dtype(arrays: list[np.ndarray]) -> np.dtype:
-    if all(a.dtype == np.float32 for a in arrays):
-        return np.dtype(np.float32)
-    return np.dtype(np.float64)
-
-
-def _trailing(size: int) -> tuple[int, ...]:
-    return {0: (), 9: (3, 3)}.get(size, (size,))
+    return value
 
 
 def prepare(function: str, kernel: str, arguments: tuple):
-    """Checked arrays in the common float dtype, and their broadcast leading shape."""
-    signature, _ = SIGNATURES[kernel]
-    arrays = [
-        _as_array(function, name, value, size) for (name, size), value in zip(signature, arguments)
-    ]
-    leading = [a.shape[: a.ndim - len(_trailing(size))] for (_, size), a in zip(signature, arrays)]
-    try:
-        shape = np.broadcast_shapes(*leading)
-    except ValueError:
-        described = ", ".join(f"{n} {a.shape}" for (n, _), a in zip(signature, arrays))
-        raise ValueError(f"{function}(): shapes do not broadcast: {described}") from None
-    dtype = _float_dtype(arrays)
-    return [a.astype(dtype, copy=False) for a in arrays], shape, dtype
+    """Checked float arrays of one dtype, and their broadcast leading shape."""
+    signature = SIGNATURES[kernel][0]
+    arrays = [_as_array(function, name, value, size)
+              for (name, size), value in zip(signature, arguments)]
+    leading = [a.shape[: a.ndim - len(_TRAILING[size])] for (_, size), a in zip(signature, arrays)]
+    shape = leading[0]
+    if any(other != shape for other in leading[1:]):
+        try:
+            shape = np.broadcast_shapes(*leading)
+        except ValueError:
+            described = ", ".join(f"{n} {a.shape}" for (n, _), a in zip(signature, arrays))
+            raise ValueError(f"{function}(): shapes do not broadcast: {described}") from None
+    if any(a.dtype != arrays[0].dtype for a in arrays[1:]):
+        arrays = [a.astype(np.float64, copy=False) for a in arrays]
+    return arrays, shape, arrays[0].dtype
 
 
 def output(function: str, kernel: str, shape: tuple[int, ...], dtype: np.dtype, out):
     """Allocate ``out`` or check the caller's: shape, dtype and writability."""
-    expected = shape + tuple(SIGNATURES[kernel][1])
+    expected = shape + SIGNATURES[kernel][1]
     if out is None:
         return np.empty(expected, dtype)
     if not isinstance(out, np.ndarray) or out.shape != expected or out.dtype != dtype:
@@ -84,9 +78,22 @@ def output(function: str, kernel: str, shape: tuple[int, ...], dtype: np.dtype, 
     return out
 
 
-def _flat_view(array: np.ndarray, shape: tuple[int, ...]) -> np.ndarray | None:
-    """``array`` reshaped without copying, or None where that needs a copy."""
-    view = array.view()
+def _rows(array: np.ndarray, size: int, shape: tuple[int, ...], n: int) -> np.ndarray:
+    """``array`` broadcast to ``shape`` as C-contiguous rows ``(n, size)`` (``(n,)`` for scalars)."""
+    rows = (n, size) if size else (n,)
+    if array.shape == rows and array.flags.c_contiguous:
+        return array
+    full = shape + _TRAILING[size]
+    if array.shape != full:
+        array = np.broadcast_to(array, full)
+    return np.ascontiguousarray(array).reshape(rows)
+
+
+def _flat(out: np.ndarray, shape: tuple[int, ...]) -> np.ndarray | None:
+    """``out`` viewed with ``shape`` without copying (None where that needs a copy)."""
+    if out.shape == shape:
+        return out
+    view = out.view()
     try:
         view.shape = shape
     except AttributeError:
@@ -98,25 +105,22 @@ def run(function: str, kernel: str, arrays: list[np.ndarray], shape: tuple[int, 
         out: np.ndarray) -> np.ndarray:
     """Evaluate generated ``kernel`` on checked arrays into ``out`` (shape ``shape + trailing``)."""
     signature, trailing = SIGNATURES[kernel]
-    size = int(np.prod(trailing)) if trailing else 0
+    size = math.prod(trailing) if trailing else 0
     numba = _backend.name() == "numba"
-    n = int(np.prod(shape, dtype=np.int64))
-    rows = (n, size) if size else (n,)
-    flat_shape = rows if numba else shape + ((size,) if size else ())
-    target = _flat_view(out, flat_shape)
+    n = math.prod(shape)
+    flat_shape = ((n, size) if size else (n,)) if numba else shape + ((size,) if size else ())
+    target = _flat(out, flat_shape)
     scratch = target is None or (numba and not target.flags.c_contiguous)
     if scratch:
         target = np.empty(flat_shape, out.dtype)
     try:
         if numba:
             if n:
-                inputs = [_rows(a, size, shape) for (_, size), a in zip(signature, arrays)]
+                inputs = [_rows(a, s, shape, n) for (_, s), a in zip(signature, arrays)]
                 _backend.numba_kernel(kernel, n >= _backend.PARALLEL_THRESHOLD)(*inputs, target)
         else:
-            inputs = [
-                a.reshape(a.shape[:-2] + (9,)) if size == 9 else a
-                for (_, size), a in zip(signature, arrays)
-            ]
+            inputs = [a.reshape(a.shape[:-2] + (9,)) if s == 9 else a
+                      for (_, s), a in zip(signature, arrays)]
             with np.errstate(divide="raise", invalid="raise"):
                 getattr(_backend.numpy_kernels(), kernel)(*inputs, target)
     except (ZeroDivisionError, FloatingPointError):
@@ -124,14 +128,6 @@ def run(function: str, kernel: str, arrays: list[np.ndarray], shape: tuple[int, 
     if scratch:
         out[...] = target.reshape(out.shape)
     return out
-
-
-def _rows(array: np.ndarray, size: int, shape: tuple[int, ...]) -> np.ndarray:
-    """``array`` broadcast to ``shape`` and viewed as C-contiguous rows ``(n, size)`` or ``(n,)``."""
-    full = shape + _trailing(size)
-    if array.shape != full:
-        array = np.broadcast_to(array, full)
-    return np.ascontiguousarray(array.reshape((-1, size) if size else (-1,)))
 
 
 def _zero_error(function: str, signature, arrays) -> ValueError:
@@ -149,8 +145,8 @@ def _zero_error(function: str, signature, arrays) -> ValueError:
 def apply(function: str, arguments: tuple, out=None, kernel: str | None = None) -> np.ndarray:
     """Check, broadcast, allocate and run: the whole path of one batched call.
 
-    ``kernel`` is the generated function (default: the same name as ``function``, which
-    is the public name used in error messages).
+    ``kernel`` is the generated function (default: the same name as ``function``, the
+    public name that error messages use).
     """
     kernel = kernel or function
     arrays, shape, dtype = prepare(function, kernel, arguments)

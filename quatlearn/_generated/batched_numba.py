@@ -189,21 +189,13 @@ def rotate_serial(q, v, out):
         x_A = v[i, 0]
         y_A = v[i, 1]
         z_A = v[i, 2]
-        tmp0 = w*w
-        tmp1 = x*x
-        tmp2 = y*y
-        tmp3 = z*z
-        tmp4 = 1/(tmp0 + tmp1 + tmp2 + tmp3)
-        tmp5 = 2*w
-        tmp6 = tmp5*z_A
-        tmp7 = tmp5*z
-        tmp8 = 2*x
-        tmp9 = tmp8*y
-        tmp10 = z*z_A
-        tmp11 = 2*y
-        out[i, 0] = tmp4*(tmp0*x_A + tmp1*x_A + tmp10*tmp8 - tmp2*x_A - tmp3*x_A + tmp6*y - tmp7*y_A + tmp9*y_A)
-        out[i, 1] = tmp4*(tmp0*y_A - tmp1*y_A + tmp10*tmp11 + tmp2*y_A - tmp3*y_A - tmp6*x + tmp7*x_A + tmp9*x_A)
-        out[i, 2] = tmp4*(tmp0*z_A - tmp1*z_A + tmp11*y_A*z - tmp2*z_A + tmp3*z_A + tmp5*x*y_A - tmp5*x_A*y + tmp8*x_A*z)
+        tmp0 = y*z_A - y_A*z
+        tmp1 = x*y_A - x_A*y
+        tmp2 = x*z_A - x_A*z
+        tmp3 = 2/(w*w + x*x + y*y + z*z)
+        out[i, 0] = tmp3*(tmp0*w + tmp1*y + tmp2*z) + x_A
+        out[i, 1] = -tmp3*(-tmp0*z + tmp1*x + tmp2*w) + y_A
+        out[i, 2] = -tmp3*(tmp0*y - tmp1*w + tmp2*x) + z_A
     return out
 
 
@@ -217,21 +209,13 @@ def rotate_parallel(q, v, out):
         x_A = v[i, 0]
         y_A = v[i, 1]
         z_A = v[i, 2]
-        tmp0 = w*w
-        tmp1 = x*x
-        tmp2 = y*y
-        tmp3 = z*z
-        tmp4 = 1/(tmp0 + tmp1 + tmp2 + tmp3)
-        tmp5 = 2*w
-        tmp6 = tmp5*z_A
-        tmp7 = tmp5*z
-        tmp8 = 2*x
-        tmp9 = tmp8*y
-        tmp10 = z*z_A
-        tmp11 = 2*y
-        out[i, 0] = tmp4*(tmp0*x_A + tmp1*x_A + tmp10*tmp8 - tmp2*x_A - tmp3*x_A + tmp6*y - tmp7*y_A + tmp9*y_A)
-        out[i, 1] = tmp4*(tmp0*y_A - tmp1*y_A + tmp10*tmp11 + tmp2*y_A - tmp3*y_A - tmp6*x + tmp7*x_A + tmp9*x_A)
-        out[i, 2] = tmp4*(tmp0*z_A - tmp1*z_A + tmp11*y_A*z - tmp2*z_A + tmp3*z_A + tmp5*x*y_A - tmp5*x_A*y + tmp8*x_A*z)
+        tmp0 = y*z_A - y_A*z
+        tmp1 = x*y_A - x_A*y
+        tmp2 = x*z_A - x_A*z
+        tmp3 = 2/(w*w + x*x + y*y + z*z)
+        out[i, 0] = tmp3*(tmp0*w + tmp1*y + tmp2*z) + x_A
+        out[i, 1] = -tmp3*(-tmp0*z + tmp1*x + tmp2*w) + y_A
+        out[i, 2] = -tmp3*(tmp0*y - tmp1*w + tmp2*x) + z_A
     return out
 
 

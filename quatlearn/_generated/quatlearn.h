@@ -119,21 +119,13 @@ static inline void ql_rotate(const double q[4], const double v[3], double out[3]
     const double x_A = v[0];
     const double y_A = v[1];
     const double z_A = v[2];
-    const double tmp0 = w*w;
-    const double tmp1 = x*x;
-    const double tmp2 = y*y;
-    const double tmp3 = z*z;
-    const double tmp4 = 1.0/(tmp0 + tmp1 + tmp2 + tmp3);
-    const double tmp5 = 2*w;
-    const double tmp6 = tmp5*z_A;
-    const double tmp7 = tmp5*z;
-    const double tmp8 = 2*x;
-    const double tmp9 = tmp8*y;
-    const double tmp10 = z*z_A;
-    const double tmp11 = 2*y;
-    out[0] = tmp4*(tmp0*x_A + tmp1*x_A + tmp10*tmp8 - tmp2*x_A - tmp3*x_A + tmp6*y - tmp7*y_A + tmp9*y_A);
-    out[1] = tmp4*(tmp0*y_A - tmp1*y_A + tmp10*tmp11 + tmp2*y_A - tmp3*y_A - tmp6*x + tmp7*x_A + tmp9*x_A);
-    out[2] = tmp4*(tmp0*z_A - tmp1*z_A + tmp11*y_A*z - tmp2*z_A + tmp3*z_A + tmp5*x*y_A - tmp5*x_A*y + tmp8*x_A*z);
+    const double tmp0 = y*z_A - y_A*z;
+    const double tmp1 = x*y_A - x_A*y;
+    const double tmp2 = x*z_A - x_A*z;
+    const double tmp3 = 2/(w*w + x*x + y*y + z*z);
+    out[0] = tmp3*(tmp0*w + tmp1*y + tmp2*z) + x_A;
+    out[1] = -tmp3*(-tmp0*z + tmp1*x + tmp2*w) + y_A;
+    out[2] = -tmp3*(tmp0*y - tmp1*w + tmp2*x) + z_A;
 }
 
 /* Rotation matrix of q, row-major (q ≠ 0). (q: (w, x, y, z); derivation 'rotation-matrix') */

@@ -100,7 +100,7 @@ def specs() -> tuple[FunctionSpec, ...]:
         FunctionSpec("inverse", "inverse", "inverse", (q,), "Inverse q*/‖q‖² (q ≠ 0)."),
         FunctionSpec("normalize", "normalize", "normalized", (q,), "q/‖q‖ (q ≠ 0)."),
         FunctionSpec(
-            "rotate", "point-rotation", "rotated_any_norm", (q, vector),
+            "rotate", "point-rotation", "rotated_cross_form", (q, vector),
             "Vector part of q (0, v) q⁻¹ (q ≠ 0).",
         ),
         FunctionSpec(

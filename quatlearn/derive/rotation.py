@@ -124,7 +124,30 @@ def derive_point_rotation() -> Derivation:
         any_norm.subs(scaled, simultaneous=True),
         any_norm,
     )
-    return d.conclude("rotated", {"rotated": rotated, "rotated_any_norm": any_norm})
+    u, v = sp.Matrix(q[1:]), sp.Matrix(point)
+    w = q[0]
+    d.claim(
+        "in vector form: q P_A q* = (w² − u·u) v + 2 (u·v) u + 2w (u × v), with u the vector "
+        "part of q",
+        vector,
+        (w**2 - u.dot(u)) * v + 2 * u.dot(v) * u + 2 * w * u.cross(v),
+    )
+    d.claim(
+        "u × (u × v) = (u·v) u − (u·u) v turns it into ‖q‖² v + 2w (u × v) + 2 u × (u × v)",
+        vector,
+        norm_squared(q) * v + 2 * w * u.cross(v) + 2 * u.cross(u.cross(v)),
+    )
+    t = 2 * u.cross(v)
+    cross_form = d.step(
+        "so q P_A q⁻¹ = v + (w t + u × t)/‖q‖² with t = 2 u × v: two cross products, "
+        "about half the multiplications of the expanded matrix form",
+        v + (w * t + u.cross(t)) / norm_squared(q),
+    )
+    d.claim("the same as the expanded form", cross_form, any_norm)
+    return d.conclude(
+        "rotated",
+        {"rotated": rotated, "rotated_any_norm": any_norm, "rotated_cross_form": cross_form},
+    )
 
 
 def _tidy(expr: sp.Expr) -> sp.Expr:
