@@ -294,8 +294,8 @@ def from_tree(tree, symbols: dict, *, evaluate: bool = True):
             return sp.Integer(int(args[0]))
         if head == "Rational":
             return sp.Rational(int(args[0]), int(args[1]))
-        if head == "Float":
-            return sp.Float(args[0], 30)
+        if head == "Float":  # read as the decimal the student wrote: 0.1 means 1/10
+            return sp.Float(args[0], 50)
         if head in leaves:
             return leaves[head]
         if head == "Tuple":
