@@ -2,6 +2,20 @@
 #   derivation 'axis-angle' -> from_axis_angle
 #   derivation 'axis-angle-from-quaternion' -> rotation_angle
 #   derivation 'axis-angle-from-quaternion' -> rotation_axis
+#   derivation 'euler-angles' -> euler_angles_proper
+#   derivation 'euler-angles' -> euler_angles_proper_locked
+#   derivation 'euler-angles' -> euler_angles_tait_bryan
+#   derivation 'euler-angles' -> euler_angles_tait_bryan_locked
+#   derivation 'euler-angles' -> euler_cos_tait_bryan
+#   derivation 'euler-angles' -> euler_matrix_proper
+#   derivation 'euler-angles' -> euler_matrix_tait_bryan
+#   derivation 'euler-angles' -> euler_quaternion_proper
+#   derivation 'euler-angles' -> euler_quaternion_tait_bryan
+#   derivation 'euler-angles' -> euler_sin_proper
+#   derivation 'euler-angles' -> tf_locked_down
+#   derivation 'euler-angles' -> tf_locked_up
+#   derivation 'euler-angles' -> tf_pitch_solutions
+#   derivation 'euler-angles' -> tf_roll_yaw
 #   derivation 'inverse' -> conjugate
 #   derivation 'inverse' -> inverse
 #   derivation 'inverse' -> norm
@@ -28,7 +42,7 @@
 # Generated from the derivations above - do not edit; run `quatlearn codegen`.
 """Scalar quaternion formulas (w, x, y, z) on plain floats; see quatlearn.scalar."""
 
-from math import atan2, cos, pi, sin, sqrt
+from math import asin, atan2, cos, pi, sin, sqrt
 
 from .._validate import scalar_error
 
@@ -435,3 +449,229 @@ def slerp_small_angle(q0, q1, fraction):
         )
     except (TypeError, ValueError, ZeroDivisionError) as error:
         raise scalar_error("slerp_small_angle", error, q0=q0, q1=q1, fraction=fraction) from None
+
+
+def euler_quaternion_tait_bryan(ai, aj, ak):
+    """(w, x, y, z) of 'sxyz'. (ai: first angle, radians; aj: second angle, radians; ak: third angle, radians; derivation 'euler-angles')."""
+    try:
+        a_i = ai
+        a_j = aj
+        a_k = ak
+        tmp0 = (1/2)*a_i
+        tmp1 = sin(tmp0)
+        tmp2 = (1/2)*a_j
+        tmp3 = sin(tmp2)
+        tmp4 = (1/2)*a_k
+        tmp5 = sin(tmp4)
+        tmp6 = tmp3*tmp5
+        tmp7 = cos(tmp0)
+        tmp8 = cos(tmp2)
+        tmp9 = cos(tmp4)
+        tmp10 = tmp8*tmp9
+        tmp11 = tmp3*tmp9
+        return (
+            tmp1*tmp6 + tmp10*tmp7,
+            tmp1*tmp10 - tmp6*tmp7,
+            tmp1*tmp5*tmp8 + tmp11*tmp7,
+            -tmp1*tmp11 + tmp5*tmp7*tmp8,
+        )
+    except (TypeError, ValueError, ZeroDivisionError) as error:
+        raise scalar_error("euler_quaternion_tait_bryan", error, ai=ai, aj=aj, ak=ak) from None
+
+
+def euler_quaternion_proper(ai, aj, ak):
+    """(w, x, y, z) of 'sxyx'. (ai: first angle, radians; aj: second angle, radians; ak: third angle, radians; derivation 'euler-angles')."""
+    try:
+        a_i = ai
+        a_j = aj
+        a_k = ak
+        tmp0 = (1/2)*a_j
+        tmp1 = cos(tmp0)
+        tmp2 = (1/2)*a_i
+        tmp3 = sin(tmp2)
+        tmp4 = (1/2)*a_k
+        tmp5 = sin(tmp4)
+        tmp6 = tmp3*tmp5
+        tmp7 = cos(tmp2)
+        tmp8 = cos(tmp4)
+        tmp9 = tmp3*tmp8
+        tmp10 = sin(tmp0)
+        return (
+            tmp1*(-tmp6 + tmp7*tmp8),
+            tmp1*(tmp5*tmp7 + tmp9),
+            tmp10*(tmp6 + tmp7*tmp8),
+            tmp10*(tmp5*tmp7 - tmp9),
+        )
+    except (TypeError, ValueError, ZeroDivisionError) as error:
+        raise scalar_error("euler_quaternion_proper", error, ai=ai, aj=aj, ak=ak) from None
+
+
+def euler_matrix_tait_bryan(ai, aj, ak):
+    """Rotation matrix of 'sxyz'. (ai: first angle, radians; aj: second angle, radians; ak: third angle, radians; derivation 'euler-angles')."""
+    try:
+        a_i = ai
+        a_j = aj
+        a_k = ak
+        tmp0 = cos(a_j)
+        tmp1 = cos(a_k)
+        tmp2 = sin(a_k)
+        tmp3 = cos(a_i)
+        tmp4 = sin(a_j)
+        tmp5 = sin(a_i)
+        tmp6 = tmp1*tmp5
+        tmp7 = tmp2*tmp5
+        tmp8 = tmp1*tmp3
+        return (
+            (tmp0*tmp1, -tmp2*tmp3 + tmp4*tmp6, tmp4*tmp8 + tmp7),
+            (tmp0*tmp2, tmp4*tmp7 + tmp8, tmp2*tmp3*tmp4 - tmp6),
+            (-tmp4, tmp0*tmp5, tmp0*tmp3),
+        )
+    except (TypeError, ValueError, ZeroDivisionError) as error:
+        raise scalar_error("euler_matrix_tait_bryan", error, ai=ai, aj=aj, ak=ak) from None
+
+
+def euler_matrix_proper(ai, aj, ak):
+    """Rotation matrix of 'sxyx'. (ai: first angle, radians; aj: second angle, radians; ak: third angle, radians; derivation 'euler-angles')."""
+    try:
+        a_i = ai
+        a_j = aj
+        a_k = ak
+        tmp0 = cos(a_j)
+        tmp1 = sin(a_i)
+        tmp2 = sin(a_j)
+        tmp3 = cos(a_i)
+        tmp4 = sin(a_k)
+        tmp5 = cos(a_k)
+        tmp6 = tmp1*tmp4
+        tmp7 = tmp1*tmp5
+        tmp8 = tmp3*tmp4
+        return (
+            (tmp0, tmp1*tmp2, tmp2*tmp3),
+            (tmp2*tmp4, -tmp0*tmp6 + tmp3*tmp5, -tmp0*tmp8 - tmp7),
+            (-tmp2*tmp5, tmp0*tmp7 + tmp8, tmp0*tmp3*tmp5 - tmp6),
+        )
+    except (TypeError, ValueError, ZeroDivisionError) as error:
+        raise scalar_error("euler_matrix_proper", error, ai=ai, aj=aj, ak=ak) from None
+
+
+def euler_angles_tait_bryan(m):
+    """'sxyz' angles of m. (m: (m00, m01, …, m22), row-major; derivation 'euler-angles')."""
+    try:
+        (m00, _, _), (m10, _, _), (m20, m21, m22) = m
+        return (
+            atan2(m21, m22),
+            atan2(-m20, sqrt(m00*m00 + m10*m10)),
+            atan2(m10, m00),
+        )
+    except (TypeError, ValueError, ZeroDivisionError) as error:
+        raise scalar_error("euler_angles_tait_bryan", error, m=m) from None
+
+
+def euler_angles_tait_bryan_locked(m):
+    """'sxyz' angles of m at cos(aj) = 0. (m: (m00, m01, …, m22), row-major; derivation 'euler-angles')."""
+    try:
+        (m00, _, _), (m10, m11, m12), (m20, _, _) = m
+        return (
+            atan2(-m12, m11),
+            atan2(-m20, sqrt(m00*m00 + m10*m10)),
+            0,
+        )
+    except (TypeError, ValueError, ZeroDivisionError) as error:
+        raise scalar_error("euler_angles_tait_bryan_locked", error, m=m) from None
+
+
+def euler_angles_proper(m):
+    """'sxyx' angles of m. (m: (m00, m01, …, m22), row-major; derivation 'euler-angles')."""
+    try:
+        (m00, m01, m02), (m10, _, _), (m20, _, _) = m
+        return (
+            atan2(m01, m02),
+            atan2(sqrt(m01*m01 + m02*m02), m00),
+            atan2(m10, -m20),
+        )
+    except (TypeError, ValueError, ZeroDivisionError) as error:
+        raise scalar_error("euler_angles_proper", error, m=m) from None
+
+
+def euler_angles_proper_locked(m):
+    """'sxyx' angles of m at sin(aj) = 0. (m: (m00, m01, …, m22), row-major; derivation 'euler-angles')."""
+    try:
+        (m00, m01, m02), (_, m11, m12), (_, _, _) = m
+        return (
+            atan2(-m12, m11),
+            atan2(sqrt(m01*m01 + m02*m02), m00),
+            0,
+        )
+    except (TypeError, ValueError, ZeroDivisionError) as error:
+        raise scalar_error("euler_angles_proper_locked", error, m=m) from None
+
+
+def euler_cos_tait_bryan(m):
+    """|cos aj| of 'sxyz' from m. (m: (m00, m01, …, m22), row-major; derivation 'euler-angles')."""
+    try:
+        (m00, _, _), (m10, _, _), (_, _, _) = m
+        return sqrt(m00*m00 + m10*m10)
+    except (TypeError, ValueError, ZeroDivisionError) as error:
+        raise scalar_error("euler_cos_tait_bryan", error, m=m) from None
+
+
+def euler_sin_proper(m):
+    """|sin aj| of 'sxyx' from m. (m: (m00, m01, …, m22), row-major; derivation 'euler-angles')."""
+    try:
+        (_, m01, m02), (_, _, _), (_, _, _) = m
+        return sqrt(m01*m01 + m02*m02)
+    except (TypeError, ValueError, ZeroDivisionError) as error:
+        raise scalar_error("euler_sin_proper", error, m=m) from None
+
+
+def tf_pitch_solutions(m):
+    """tf getRPY's two pitches. (m: (m00, m01, …, m22), row-major; derivation 'euler-angles')."""
+    try:
+        (_, _, _), (_, _, _), (m20, _, _) = m
+        tmp0 = asin(m20)
+        return (
+            -tmp0,
+            tmp0 + pi,
+        )
+    except (TypeError, ValueError, ZeroDivisionError) as error:
+        raise scalar_error("tf_pitch_solutions", error, m=m) from None
+
+
+def tf_roll_yaw(m, pitch):
+    """tf getRPY's roll and yaw for one pitch. (m: (m00, m01, …, m22), row-major; pitch: radians; derivation 'euler-angles')."""
+    try:
+        (m00, _, _), (m10, _, _), (_, m21, m22) = m
+        a_j = pitch
+        tmp0 = 1/cos(a_j)
+        return (
+            atan2(m21*tmp0, m22*tmp0),
+            atan2(m10*tmp0, m00*tmp0),
+        )
+    except (TypeError, ValueError, ZeroDivisionError) as error:
+        raise scalar_error("tf_roll_yaw", error, m=m, pitch=pitch) from None
+
+
+def tf_locked_down(m):
+    """tf getRPY at m20 = 1. (m: (m00, m01, …, m22), row-major; derivation 'euler-angles')."""
+    try:
+        (_, m01, m02), (_, _, _), (_, _, _) = m
+        return (
+            atan2(m01, m02),
+            (1/2)*pi,
+            0,
+        )
+    except (TypeError, ValueError, ZeroDivisionError) as error:
+        raise scalar_error("tf_locked_down", error, m=m) from None
+
+
+def tf_locked_up(m):
+    """tf getRPY at m20 = −1. (m: (m00, m01, …, m22), row-major; derivation 'euler-angles')."""
+    try:
+        (_, m01, m02), (_, _, _), (_, _, _) = m
+        return (
+            atan2(-m01, -m02),
+            -1/2*pi,
+            0,
+        )
+    except (TypeError, ValueError, ZeroDivisionError) as error:
+        raise scalar_error("tf_locked_up", error, m=m) from None

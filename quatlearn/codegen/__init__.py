@@ -141,7 +141,7 @@ def _numerically_equal(old_text: str, new_text: str, target: str) -> bool:
 
     old, new = _load(old_text), _load(new_text)
     rng = np.random.default_rng(20170101)
-    for k in kernels():
+    for k in kernels(target):
         points = random_points(k, 16, rng)
         try:
             a, b = call(target, old, k, points), call(target, new, k, points)

@@ -48,9 +48,9 @@ def kernel(name: str) -> Kernel:
     return Kernel(spec, tuple(replacements), tuple(reduced))
 
 
-def kernels() -> list[Kernel]:
-    """All kernels, in the order of :func:`quatlearn.codegen.specs.specs`."""
-    return [kernel(s.name) for s in specs()]
+def kernels(target: str | None = None) -> list[Kernel]:
+    """The kernels ``target`` emits (all by default), in the order of ``specs()``."""
+    return [kernel(s.name) for s in specs() if target is None or target in s.targets]
 
 
 @dataclass(frozen=True)

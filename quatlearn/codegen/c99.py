@@ -144,7 +144,7 @@ static inline void ql_to_rpy(const double q[4], double out[3])
 
 def emit() -> dict[str, str]:
     printer = HeaderPrinter()
-    functions = "\n".join(emit_function(k, printer) for k in kernels())
+    functions = "\n".join(emit_function(k, printer) for k in kernels("c"))
     text = (
         header("c", comment="/*")
         + "#ifndef QUATLEARN_H\n#define QUATLEARN_H\n\n"

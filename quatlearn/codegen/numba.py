@@ -37,7 +37,7 @@ def emit_function(kernel: Kernel, printer: LoopPrinter, variant: str) -> str:
 
 def emit() -> dict[str, str]:
     printer = LoopPrinter()
-    functions = [emit_function(k, printer, v) for k in kernels() for v in LOOPS]
+    functions = [emit_function(k, printer, v) for k in kernels("numba") for v in LOOPS]
     text = (
         header("numba")
         + '"""Fused loop kernels (rows of w, x, y, z); compiled by quatlearn._backend."""\n\n'

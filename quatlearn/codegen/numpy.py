@@ -33,7 +33,7 @@ def emit_function(kernel: Kernel, printer: BatchedPrinter) -> str:
 
 def emit() -> dict[str, str]:
     printer = BatchedPrinter()
-    functions = [emit_function(k, printer) for k in kernels()]
+    functions = [emit_function(k, printer) for k in kernels("numpy")]
     text = (
         header("numpy")
         + '"""Batched quaternion formulas (w, x, y, z on the last axis); see quatlearn.numeric."""\n\n'

@@ -72,7 +72,7 @@ def emit_function(kernel: Kernel, printer: ScalarPrinter) -> str:
 
 def emit() -> dict[str, str]:
     printer = ScalarPrinter()
-    functions = [emit_function(k, printer) for k in kernels()]
+    functions = [emit_function(k, printer) for k in kernels("python")]
     imports = [
         f"from {module} import {', '.join(sorted(names))}"
         for module, names in sorted(printer.module_imports.items())
@@ -88,9 +88,9 @@ def emit() -> dict[str, str]:
 
 
 def emit_signatures() -> str:
-    """Argument and output shapes of every generated function, for the batched wrappers."""
+    """Argument and output shapes of every batched (array-target) function, for the wrappers."""
     rows = []
-    for k in kernels():
+    for k in kernels("numpy"):
         arguments = ", ".join(
             f"({a.name!r}, {a.size})" for a in k.spec.arguments
         )

@@ -51,6 +51,8 @@ class FunctionSpec:
     result: str
     arguments: tuple[Argument, ...]
     summary: str
+    #: the targets that emit it (the tf-only formulas are needed on single values only)
+    targets: tuple[str, ...] = ("python", "numpy", "numba", "c")
 
     def expressions(self) -> list[sp.Expr]:
         """The output components, flattened row-major (a scalar result is one component)."""
@@ -173,4 +175,40 @@ def specs() -> tuple[FunctionSpec, ...]:
             (q0, q1, _scalar("fraction", t, "t in [0, 1]")),
             "The Ω → 0 limit of the slerp formula: (1 − t) q0 + t q1.",
         ),
+        *_euler_specs(matrix),
+    )
+
+
+def _euler_specs(matrix: Argument) -> tuple[FunctionSpec, ...]:
+    """The ``euler-angles`` results that ``quatlearn.tf`` needs, on single values."""
+    from ..derive.euler import angle_symbols
+
+    a_i, a_j, a_k = angle_symbols()
+    angles = (
+        _scalar("ai", a_i, "first angle, radians"),
+        _scalar("aj", a_j, "second angle, radians"),
+        _scalar("ak", a_k, "third angle, radians"),
+    )
+    rows = (
+        ("euler_quaternion_tait_bryan", "quaternion_tait_bryan", angles, "(w, x, y, z) of 'sxyz'."),
+        ("euler_quaternion_proper", "quaternion_proper", angles, "(w, x, y, z) of 'sxyx'."),
+        ("euler_matrix_tait_bryan", "matrix_tait_bryan", angles, "Rotation matrix of 'sxyz'."),
+        ("euler_matrix_proper", "matrix_proper", angles, "Rotation matrix of 'sxyx'."),
+        ("euler_angles_tait_bryan", "angles_tait_bryan", (matrix,), "'sxyz' angles of m."),
+        ("euler_angles_tait_bryan_locked", "angles_tait_bryan_locked", (matrix,),
+         "'sxyz' angles of m at cos(aj) = 0."),
+        ("euler_angles_proper", "angles_proper", (matrix,), "'sxyx' angles of m."),
+        ("euler_angles_proper_locked", "angles_proper_locked", (matrix,),
+         "'sxyx' angles of m at sin(aj) = 0."),
+        ("euler_cos_tait_bryan", "cos_tait_bryan", (matrix,), "|cos aj| of 'sxyz' from m."),
+        ("euler_sin_proper", "sin_proper", (matrix,), "|sin aj| of 'sxyx' from m."),
+        ("tf_pitch_solutions", "tf_pitch_solutions", (matrix,), "tf getRPY's two pitches."),
+        ("tf_roll_yaw", "tf_roll_yaw", (matrix, _scalar("pitch", a_j, "radians")),
+         "tf getRPY's roll and yaw for one pitch."),
+        ("tf_locked_down", "tf_locked_down", (matrix,), "tf getRPY at m20 = 1."),
+        ("tf_locked_up", "tf_locked_up", (matrix,), "tf getRPY at m20 = −1."),
+    )
+    return tuple(
+        FunctionSpec(name, "euler-angles", result, arguments, summary, targets=("python",))
+        for name, result, arguments, summary in rows
     )

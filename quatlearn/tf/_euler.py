@@ -15,8 +15,7 @@ import sys
 
 from .._axes import convention
 
-# TEMPORARY: becomes `from .._generated import scalar as formulas` once codegen emits them
-from . import _euler_lambdified as formulas
+from .._generated import scalar as formulas
 
 #: ``transformations.py``'s ``_EPS`` (4 ulp of 1): below it ``cos a_j`` or ``sin a_j`` counts as 0
 EPS = 4 * sys.float_info.epsilon

@@ -22,7 +22,6 @@ import numpy as np
 from .. import scalar
 from .._generated import scalar as generated
 from . import _euler
-from . import _euler_lambdified as euler_formulas  # TEMPORARY: these move to .._generated.scalar
 
 __all__ = ["Vector3", "Quaternion", "Matrix3x3", "Transform"]
 
@@ -509,10 +508,10 @@ class Matrix3x3:
         rows = self._copy_rows()
         m20 = rows[2][0]
         if abs(m20) >= 1:
-            locked = euler_formulas.tf_locked_down if m20 < 0 else euler_formulas.tf_locked_up
+            locked = generated.tf_locked_down if m20 < 0 else generated.tf_locked_up
             return locked(rows)
-        pitch = euler_formulas.tf_pitch_solutions(rows)[solution_number - 1]
-        roll, yaw = euler_formulas.tf_roll_yaw(rows, pitch)
+        pitch = generated.tf_pitch_solutions(rows)[solution_number - 1]
+        roll, yaw = generated.tf_roll_yaw(rows, pitch)
         return roll, pitch, yaw
 
     def getEulerYPR(self, solution_number: int = 1) -> tuple[float, float, float]:

@@ -93,7 +93,7 @@ def _c_name(kernel) -> str:
 def _exports() -> str:
     """Non-inline wrappers around every static inline function of the header."""
     lines = ['#include "quatlearn.h"']
-    for k in kernels():
+    for k in kernels("c"):
         parameters = [f"double {a.name}" if a.scalar else f"const double *{a.name}" for a in k.spec.arguments]
         names = [a.name for a in k.spec.arguments]
         if k.spec.output_size:
@@ -144,8 +144,16 @@ def _call_c(library, kernel, points) -> np.ndarray:
 TARGETS = ("python", "numpy", "numba-python", "numba", "c")
 
 
-@pytest.mark.parametrize("target", TARGETS)
-@pytest.mark.parametrize("name", sorted(KERNELS))
+#: every (function, target) pair that is generated; ids like ``numba-multiply``
+CASES = [
+    pytest.param(name, target, id=f"{target}-{name}")
+    for name, k in sorted(KERNELS.items())
+    for target in TARGETS
+    if target.split("-")[0] in k.spec.targets
+]
+
+
+@pytest.mark.parametrize("name, target", CASES)
 def test_target_matches_derivation(name, target, request):
     kernel = KERNELS[name]
     rng = np.random.default_rng(sum(map(ord, name)))
