@@ -13,6 +13,7 @@ order shows up as ``wrong`` instead of as a fast number.
 from __future__ import annotations
 
 import sys
+import time
 import timeit
 from dataclasses import dataclass
 
@@ -29,7 +30,8 @@ class Row:
     op: str
     n: int
     status: str  # ok | wrong | skipped | n/a | error
-    ns_per_element: float | None = None
+    ns_per_element: float | None = None  # median
+    best_ns_per_element: float | None = None
     samples: int = 0
     loops: int = 0
     detail: str = ""
@@ -65,19 +67,22 @@ def _measure_one(
         return Row(**base, status="skipped", detail=f"Python loop, run up to N={loop_max_n}")
     try:
         case = contender.cases[op](d)
+        start = time.perf_counter()
         result = case.call()
+        warm = time.perf_counter() - start
         if want is not None:
             error = max_error(OPERATIONS[op], case.common(result), want)
             if not error <= TOLERANCE:
                 return Row(**base, status="wrong", detail=f"max error {error:.3g}")
         del result
-        timing = median_time(timeit.Timer(case.call), budget)
+        timing = median_time(timeit.Timer(case.call), budget, estimate=warm)
     except Exception as problem:  # noqa: BLE001 - a failing contender is a row, not a crash
         return Row(**base, status="error", detail=f"{type(problem).__name__}: {problem}")
     return Row(
         **base,
         status="ok",
         ns_per_element=timing.seconds / d.n * 1e9,
+        best_ns_per_element=timing.best / d.n * 1e9,
         samples=timing.samples,
         loops=timing.loops,
     )

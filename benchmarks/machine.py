@@ -11,6 +11,9 @@ from __future__ import annotations
 
 import os
 import platform
+import resource
+import time
+from dataclasses import dataclass
 from importlib import metadata
 
 DISTRIBUTIONS = (
@@ -76,3 +79,45 @@ def describe() -> dict:
 def worker_environment() -> dict[str, str]:
     """This environment without the OpenBLAS overrides (see ``OPENBLAS_VARIABLES``)."""
     return {k: v for k, v in os.environ.items() if k not in OPENBLAS_VARIABLES}
+
+
+def _busy_seconds() -> float | None:
+    """CPU seconds all processes have spent busy since boot (``/proc/stat``)."""
+    try:
+        with open("/proc/stat") as stat:
+            fields = [int(x) for x in stat.readline().split()[1:]]
+    except (OSError, ValueError):
+        return None
+    idle = fields[3] + (fields[4] if len(fields) > 4 else 0)  # idle + iowait
+    return (sum(fields[:8]) - idle) / os.sysconf("SC_CLK_TCK")
+
+
+def _own_seconds() -> float:
+    return sum(
+        usage.ru_utime + usage.ru_stime
+        for usage in (
+            resource.getrusage(resource.RUSAGE_SELF),
+            resource.getrusage(resource.RUSAGE_CHILDREN),
+        )
+    )
+
+
+@dataclass(frozen=True)
+class LoadMeter:
+    """Measures how many cores *other* processes kept busy while the benchmark ran."""
+
+    wall: float
+    busy: float | None
+    own: float
+
+    @classmethod
+    def start(cls) -> LoadMeter:
+        return cls(time.perf_counter(), _busy_seconds(), _own_seconds())
+
+    def foreign_cores(self) -> float | None:
+        """Average cores used by other processes since ``start`` (None where unknown)."""
+        busy = _busy_seconds()
+        if busy is None or self.busy is None:
+            return None
+        wall = time.perf_counter() - self.wall
+        return max(0.0, (busy - self.busy) - (_own_seconds() - self.own)) / wall

@@ -9,6 +9,11 @@ from __future__ import annotations
 from cases import OPERATIONS, size_label
 from targets import limit_ns
 
+#: average cores used by other processes above which the report warns
+BUSY_WARNING = 0.2
+#: median / fastest repeat above which a cell is marked
+SPREAD = 2.0
+
 DESCRIPTIONS = {
     "product": "Hamilton product p q",
     "rotate": "rotate one vector by each quaternion",
@@ -85,6 +90,12 @@ def _machine(results: dict) -> list[str]:
             + f"kernel {numpy.get('openblas_kernel', '?')}",
         ],
     ]
+    foreign = m.get("foreign_cores")
+    if foreign is not None:
+        busy = f"{foreign:.2f} cores on average, from processes other than the benchmark"
+        if foreign > BUSY_WARNING:
+            busy += " — **the machine was not idle: timings (parallel ones most) are pessimistic**"
+        rows.append(["other load during the run", busy])
     return ["## Machine", "", *_table(["", ""], rows)]
 
 
@@ -96,7 +107,8 @@ def _bandwidth(results: dict) -> list[str]:
         "",
         (
             f"{bw['method']}, {bw['threads']} thread(s), {bw['n']:.0e} float64 per array: "
-            f"**{gb:.1f} GB/s** (best run; median {bw['median_gb_per_s']:.1f} GB/s). "
+            f"**{gb:.1f} GB/s**, the best run of the triads before and after the timings "
+            f"(before {bw['gb_per_s_before']:.1f}, after {bw['gb_per_s_after']:.1f} GB/s). "
             "The bandwidth limit of an operation is the bytes it must read and write "
             f"divided by {gb:.1f} GB/s."
         ),
@@ -121,7 +133,9 @@ def _batched(results: dict) -> list[str]:
         (
             "Median over repeats of the call alone (inputs already in each library's own "
             "objects). `out=` writes into a preallocated array; the others allocate their "
-            "result. `—`: not run (see notes)."
+            "result. `—`: not run (see notes). `†`: the median is more than "
+            f"{SPREAD}× the fastest repeat (other load on the machine, or a parallel region "
+            "waiting for a core)."
         ),
         "",
     ]
@@ -145,7 +159,9 @@ def _batched(results: dict) -> list[str]:
                 if r is None or r["status"] != "ok":
                     cells.append("**wrong**" if r and r["status"] == "wrong" else "—")
                 else:
-                    cells.append(cell(r["ns_per_element"], r["ns_per_element"] / limit))
+                    spread = r["ns_per_element"] > SPREAD * (r.get("best_ns_per_element") or 1e300)
+                    text = cell(r["ns_per_element"], r["ns_per_element"] / limit)
+                    cells.append(text + (" †" if spread else ""))
             if any(c != "—" for c in cells) or name.startswith("quatlearn"):
                 table.append([name] + cells)
         lines += _table(["contender"] + [f"N={size_label(n)}" for n in sizes], table) + [""]
@@ -198,7 +214,7 @@ def _startup(results: dict) -> list[str]:
                 ["import numba alone, on top of numpy", f"{first['numba_import_ms']:.0f} ms"]
             )
         rows += [
-            [f"first {step} ({first['backend']} backend, warm cache)", f"{s:.3f} s"]
+            [f"{step} ({first['backend']} backend, warm cache)", f"{s:.3f} s"]
             for step, s in first["seconds"].items()
         ]
     runs = imports.get("runs") or first.get("runs")

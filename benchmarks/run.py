@@ -28,6 +28,7 @@ sys.path.insert(0, str(HERE))
 
 import machine
 import startup
+from batched import Row
 from cases import OPERATIONS
 from peers import PEERS
 from report import render
@@ -133,16 +134,16 @@ def _worker(task: str, arguments: dict, env: dict[str, str]) -> dict:
 
 
 def _error_row(contender: str, problem: Exception) -> dict:
-    return {
-        "contender": contender,
-        "op": "*",
-        "n": 0,
-        "status": "error",
-        "ns_per_element": None,
-        "samples": 0,
-        "loops": 0,
-        "detail": str(problem),
+    return asdict(Row(contender, "*", 0, "error", detail=str(problem)))
+
+
+def _bandwidth(args: argparse.Namespace, profile: Profile, env: dict[str, str]) -> dict:
+    arguments = {
+        "n": profile.bandwidth_n,
+        "repeats": profile.bandwidth_repeats,
+        "use_numba": not args.no_numba_bandwidth,
     }
+    return _worker("bandwidth", arguments, env)
 
 
 def measure(args: argparse.Namespace, profile: Profile, started: float) -> dict:
@@ -150,16 +151,8 @@ def measure(args: argparse.Namespace, profile: Profile, started: float) -> dict:
     env = machine.worker_environment()
     results = {"machine": machine.describe(), "sizes": list(profile.sizes), "ops": args.ops}
 
-    _log("memory bandwidth (STREAM triad)", started)
-    results["bandwidth"] = _worker(
-        "bandwidth",
-        {
-            "n": profile.bandwidth_n,
-            "repeats": profile.bandwidth_repeats,
-            "use_numba": not args.no_numba_bandwidth,
-        },
-        env,
-    )
+    _log("memory bandwidth (STREAM triad), before", started)
+    before = _bandwidth(args, profile, env)
 
     groups = [("peers", env)] if args.peers else []
     groups += [(f"quatlearn:{b}", {**env, "QUATLEARN_BACKEND": b}) for b in args.backends]
@@ -193,6 +186,14 @@ def measure(args: argparse.Namespace, profile: Profile, started: float) -> dict:
         env,
     )["rows"]
 
+    _log("memory bandwidth (STREAM triad), after", started)
+    after = _bandwidth(args, profile, env)
+    results["bandwidth"] = {
+        **max(before, after, key=lambda b: b["gb_per_s"]),
+        "gb_per_s_before": before["gb_per_s"],
+        "gb_per_s_after": after["gb_per_s"],
+    }
+
     _log("start-up: import time and first batched call", started)
     try:
         results["imports"] = asdict(startup.imports(profile.startup_runs, env))
@@ -221,7 +222,9 @@ def main(argv: list[str] | None = None) -> int:
     args = parse_args(argv)
     profile = _profile(args)
     started = time.perf_counter()
+    load = machine.LoadMeter.start()
     results = measure(args, profile, started)
+    results["machine"]["foreign_cores"] = load.foreign_cores()
     results["targets"] = check_targets(results)
     results["mode"] = "quick" if args.quick else "full"
     if args.sizes or args.budget or args.ops != list(OPERATIONS):

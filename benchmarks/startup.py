@@ -39,13 +39,13 @@ rng = np.random.default_rng(1)
 small, large = rng.standard_normal((1000, 4)), rng.standard_normal((1_000_000, 4))
 v, angles = rng.standard_normal((1000, 3)), rng.standard_normal(1000)
 calls = [
-    ("multiply N=1e3", lambda: quatlearn.multiply(small, small)),
-    ("multiply N=1e6", lambda: quatlearn.multiply(large, large)),
-    ("rotate N=1e3", lambda: quatlearn.rotate(small, v)),
-    ("to_matrix N=1e3", lambda: quatlearn.to_matrix(small)),
-    ("from_rpy N=1e3", lambda: quatlearn.from_rpy(angles, angles, angles)),
+    ("first multiply N=1e3", lambda: quatlearn.multiply(small, small)),
+    ("first multiply N=1e6", lambda: quatlearn.multiply(large, large)),
+    ("first rotate N=1e3", lambda: quatlearn.rotate(small, v)),
+    ("first to_matrix N=1e3", lambda: quatlearn.to_matrix(small)),
+    ("first from_rpy N=1e3", lambda: quatlearn.from_rpy(angles, angles, angles)),
 ]
-seconds = {"import": t1 - t0}
+seconds = {"import numpy, quatlearn": t1 - t0}
 for name, call in calls:
     start = time.perf_counter()
     call()
@@ -76,7 +76,7 @@ class ImportTimes:
 @dataclass(frozen=True)
 class FirstCall:
     backend: str
-    seconds: dict[str, float]  # median per step; the first batched call is "multiply N=1e3"
+    seconds: dict[str, float]  # median per step; the first batched call is "first multiply N=1e3"
     runs: int
     numba_loaded: bool
     numba_import_ms: float | None

@@ -177,7 +177,7 @@ def startup_targets(imports: dict, first_call: dict) -> list[Target]:
     if "error" in first_call:
         targets.append(Target("first batched call", goal, first_call["error"], "n/a"))
     else:
-        seconds = first_call["seconds"]["multiply N=1e3"]
+        seconds = first_call["seconds"]["first multiply N=1e3"]
         backend = first_call["backend"]
         status = _status(seconds < FIRST_CALL_S) if backend == DEFAULT_BACKEND else "n/a"
         targets.append(
