@@ -57,14 +57,41 @@ def _contenders(group: str, names: list[str]) -> tuple[list[Contender], list[Row
     return loaded, failed
 
 
+@dataclass(frozen=True)
+class Limits:
+    """What is not worth running: Python loops beyond ``loop_max_n``, and calls that the
+    previous size predicts to take more than ``max_call_s`` (their ns/element no longer
+    changes with N)."""
+
+    loop_max_n: int = 100_000
+    max_call_s: float = 5.0
+
+
+def _skip_reason(contender: Contender, n: int, limits: Limits, previous: Row | None) -> str:
+    if contender.python_loop and n > limits.loop_max_n:
+        return f"Python loop, run up to N={limits.loop_max_n}"
+    if previous is not None and previous.ns_per_element is not None:
+        predicted = previous.ns_per_element * n * 1e-9
+        if predicted > limits.max_call_s:
+            return f"one call would take ~{predicted:.0f} s (over {limits.max_call_s:g} s)"
+    return ""
+
+
 def _measure_one(
-    contender: Contender, op: str, d: Inputs, want, budget: float, loop_max_n: int
+    contender: Contender,
+    op: str,
+    d: Inputs,
+    want,
+    budget: float,
+    limits: Limits,
+    previous: Row | None,
 ) -> Row:
     base = {"contender": contender.name, "op": op, "n": d.n}
     if op not in contender.cases:
         return Row(**base, status="n/a", detail=contender.notes.get(op, "no such operation"))
-    if contender.python_loop and d.n > loop_max_n:
-        return Row(**base, status="skipped", detail=f"Python loop, run up to N={loop_max_n}")
+    reason = _skip_reason(contender, d.n, limits, previous)
+    if reason:
+        return Row(**base, status="skipped", detail=reason)
     try:
         case = contender.cases[op](d)
         start = time.perf_counter()
@@ -94,17 +121,22 @@ def measure(
     ops: list[str],
     sizes: list[int],
     budget: float,
-    loop_max_n: int = 100_000,
+    limits: Limits = Limits(),
     check_max_n: int = 100_000,
 ) -> list[Row]:
-    """Rows for every contender of ``group`` x ``ops`` x ``sizes``."""
+    """Rows for every contender of ``group`` x ``ops`` x ``sizes`` (sizes ascending)."""
     contenders, rows = _contenders(group, names)
-    for n in sizes:
+    previous: dict[tuple[str, str], Row] = {}
+    for n in sorted(sizes):
         d = make_inputs(n)
         for op in ops:
             want = reference(op, d) if n <= check_max_n else None
             for contender in contenders:
                 print(f"  {contender.name:<26} {op:<10} N={n:<9}", end="\r", file=sys.stderr)
-                rows.append(_measure_one(contender, op, d, want, budget, loop_max_n))
+                key = (contender.name, op)
+                row = _measure_one(contender, op, d, want, budget, limits, previous.get(key))
+                if row.status == "ok":
+                    previous[key] = row
+                rows.append(row)
         del d
     return rows

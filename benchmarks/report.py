@@ -245,7 +245,7 @@ def _notes(results: dict) -> list[str]:
             add(r["library"], r["status"], r["detail"], f"one {r['op']}")
     lines = []
     for (who, status, detail), (ops, sizes) in notes.items():
-        where = ", ".join(ops) if len(ops) < len(results["ops"]) else "every operation"
+        where = ", ".join(ops) if 0 < len(ops) < len(results["ops"]) else "every operation"
         at = f" at N={', '.join(sizes)}" if sizes else ""
         lines.append(f"- {who} ({where}): {status}{at}" + (f": {detail}" if detail else ""))
     return ["## Notes", "", *(lines or ["- every cell has a number"])]

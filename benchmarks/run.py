@@ -43,14 +43,15 @@ class Profile:
     sizes: tuple[int, ...]
     budget: float  # seconds per (contender, op, N)
     loop_max_n: int  # largest N for pure-Python loop peers
+    max_call_s: float  # skip a size whose one call the previous size predicts above this
     scalar_budget: float
     startup_runs: int
     bandwidth_n: int
     bandwidth_repeats: int
 
 
-FULL = Profile((1, 10**3, 10**5, 10**6, 10**7), 1.5, 10**5, 0.2, 7, 20_000_000, 10)
-QUICK = Profile((1, 10**3, 10**5, 10**6), 0.1, 10**3, 0.03, 3, 20_000_000, 5)
+FULL = Profile((1, 10**3, 10**5, 10**6, 10**7), 1.5, 10**5, 5.0, 0.2, 7, 20_000_000, 10)
+QUICK = Profile((1, 10**3, 10**5, 10**6), 0.1, 10**3, 1.0, 0.03, 3, 20_000_000, 5)
 
 
 def _names(text: str, allowed) -> list[str]:
@@ -169,6 +170,7 @@ def measure(args: argparse.Namespace, profile: Profile, started: float) -> dict:
                     "sizes": list(profile.sizes),
                     "budget": profile.budget,
                     "loop_max_n": profile.loop_max_n,
+                    "max_call_s": profile.max_call_s,
                 },
                 group_env,
             )

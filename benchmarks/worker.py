@@ -41,11 +41,18 @@ def bandwidth(n: int, repeats: int, use_numba: bool) -> dict:
 
 
 def batched(
-    group: str, names: list[str], ops: list[str], sizes: list[int], budget: float, loop_max_n: int
+    group: str,
+    names: list[str],
+    ops: list[str],
+    sizes: list[int],
+    budget: float,
+    loop_max_n: int,
+    max_call_s: float,
 ) -> dict:
     import batched as b
 
-    rows = b.measure(group, names, ops, sizes, budget, loop_max_n=loop_max_n)
+    limits = b.Limits(loop_max_n=loop_max_n, max_call_s=max_call_s)
+    rows = b.measure(group, names, ops, sizes, budget, limits)
     return {"rows": [asdict(r) for r in rows], "numba_loaded": "numba" in sys.modules}
 
 
