@@ -46,12 +46,12 @@ def run(args: argparse.Namespace) -> int:
         return 2
     show(result, console)
     hidden = _hidden_count(exercise_set)
+    note = f"({hidden} hidden check{'' if hidden == 1 else 's'} run at grading)"
     if all(check.passed for check in result.checks):
-        console.print(f"[green]public checks passed[/] ({hidden} hidden checks run at grading)")
+        console.print(f"[green]public checks passed[/] {note}")
         return 0
     failed = sum(not check.passed for check in result.checks)
-    console.print(f"[red]{failed} of {len(result.checks)} public checks failed[/] "
-                  f"({hidden} hidden checks run at grading)")
+    console.print(f"[red]{failed} of {len(result.checks)} public checks failed[/] {note}")
     return 1
 
 

@@ -1,6 +1,7 @@
 """``quatlearn grade SET SUBMISSION|DIR`` — grade one submission or a folder of them.
 
-One submission: a table, or ``--json`` for Gradescope's ``results.json`` on stdout.
+One submission (a file, or with ``--single`` a folder holding it): a table, or ``--json``
+for Gradescope's ``results.json`` on stdout.
 A folder: ``--out OUTDIR`` gets ``<name>.json`` per submission and ``gradebook.csv``;
 ``--jobs N`` grades N at a time. Hidden checks use ``--seed``, else
 ``QUATLEARN_GRADING_SEED``, else the documented default. Exit 0 whenever grading
@@ -31,6 +32,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                         help="a .py or .ipynb file, a submission folder, or a folder of submissions")
     parser.add_argument("--json", action="store_true", help="print Gradescope results.json to stdout")
     parser.add_argument("--out", metavar="OUTDIR", help="where a folder's results go")
+    parser.add_argument("--single", action="store_true",
+                        help="SUBMISSION is one submission even if it is a folder (Gradescope)")
     parser.add_argument("--jobs", type=int, default=1, metavar="N", help="submissions graded at once")
     parser.add_argument("--seed", type=int, metavar="N", help="seed of the hidden checks")
     add_limits(parser)
@@ -46,7 +49,7 @@ def run(args: argparse.Namespace) -> int:
     if not target.exists():
         errors.print(f"[bold red]error:[/] no such submission: {target}", highlight=False)
         return 2
-    folder = target.is_dir() and not _is_one_submission(target, exercise_set)
+    folder = target.is_dir() and not args.single and not _is_one_submission(target, exercise_set)
     if folder and not args.out:
         errors.print("[bold red]error:[/] grading a folder needs --out OUTDIR", highlight=False)
         return 2

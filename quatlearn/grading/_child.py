@@ -15,7 +15,7 @@ Worker: moves to its own process group, applies the resource limits, drops to th
 uid, installs the import guard, then compiles and executes the submission and answers each
 request on REPLY_FD, one JSON line per event::
 
-    {"event": "ready", "violations": [...]}
+    {"event": "ready", "warnings": [...], "violations": [...]}
     {"event": "import-failed", "error": {...}, "violations": [...]}
     {"event": "done", "i": 0, "results": [{"value": ...} | {"error": {...}}, ...], "violations": [...]}
 """
@@ -60,9 +60,11 @@ def main(argv: list[str]) -> int:
     pid = os.fork()
     if pid == 0:
         os.close(status_fd)
-        code = 70
+        code = 70  # the grader reports this exit code as its own internal error
         try:
             code = _worker(config, os.fdopen(reply_fd, "w", buffering=1, encoding="utf-8"), sandbox, wire)
+        except BaseException:  # noqa: BLE001 — our bug, or the student broke the runner
+            traceback.print_exc()
         finally:
             _exit_like_python(code)
     os.close(reply_fd)
@@ -165,7 +167,8 @@ STDLIB = (
     "abc", "array", "atexit", "bisect", "cmath", "collections", "contextlib", "copy",
     "dataclasses", "decimal", "enum", "fractions", "functools", "heapq", "inspect", "itertools",
     "json", "math", "numbers", "operator", "random", "re", "signal", "statistics", "string",
-    "struct", "subprocess", "textwrap", "threading", "time", "traceback", "typing", "warnings",
+    "struct", "subprocess", "sysconfig", "textwrap", "threading", "time", "traceback", "typing",
+    "warnings",
 )
 
 
@@ -183,6 +186,9 @@ def _worker(config: dict, reply, sandbox, wire) -> int:
     limits = sandbox.Limits(**config["limits"])
     uid = config.get("uid")
     _preload(STDLIB + tuple(config.get("preload", ())))
+    import sysconfig
+
+    python_paths = [sysconfig.get_paths()[key] for key in ("stdlib", "purelib")]
     if uid is not None:
         if config.get("isolate_network", True):
             sandbox.isolate_network()
@@ -197,7 +203,7 @@ def _worker(config: dict, reply, sandbox, wire) -> int:
     os.dup2(devnull, 0)
     os.close(devnull)
     sys.argv = [config["path"]]
-    return Runner(config, reply, wire).run()
+    return Runner(config, reply, wire, python_paths).run()
 
 
 class Guard:
@@ -261,8 +267,9 @@ class Guard:
 class Runner:
     """Imports the submission and answers the requests, one reply line per request."""
 
-    def __init__(self, config: dict, reply, wire):
+    def __init__(self, config: dict, reply, wire, python_paths: list[str]):
         self.config, self.reply, self.wire = config, reply, wire
+        self.python_paths = python_paths
         self.path = config["path"]
         self.guard = Guard(config.get("allow", []), config.get("forbid", []))
         self.fields_of = tuple(config.get("allow", []))
@@ -294,7 +301,7 @@ class Runner:
         except BaseException as error:  # noqa: BLE001 — everything the student raised
             self.send({"event": "import-failed", "error": self.describe(error)})
             return 0
-        self.send({"event": "ready"})
+        self.send({"event": "ready", "warnings": _unreadable(self.python_paths)})
         for index, request in enumerate(self.config["requests"]):
             self.send({"event": "done", "i": index, "results": self.answer(module, request)})
         return 0
@@ -330,6 +337,14 @@ class Runner:
         if isinstance(error, SystemExit):
             info["message"] = f"sys.exit({_text(error.code) if error.code is not None else ''})"
         return info
+
+
+def _unreadable(paths: list[str]) -> list[str]:
+    """Parts of the Python installation this (sandbox) user cannot read: modules imported
+    lazily from there will fail, which the grader reports to the instructor."""
+    return [f"the sandbox user cannot read {path}; only modules loaded before the sandbox "
+            "started can be imported from it" for path in paths
+            if not os.access(path, os.R_OK | os.X_OK)]
 
 
 def _text(value) -> str:

@@ -8,6 +8,7 @@ Each value is a small JSON object tagged with ``"t"``::
     {"t": "ndarray", "shape": [2, 4], "dtype": "float64", "v": [flat values]}
     {"t": "expr", "v": <exprtree>}      {"t": "other", "type": "mymodule.Thing"}
     {"t": "object", "type": "quatlearn.msgs.Quaternion", "fields": {"x": {...}, ...}}
+    {"t": "msg", "type": "geometry_msgs/Pose", "v": {...}}     (an argument: a ROS message)
 
 ``encode`` runs in the child on whatever the student returned and never raises for a strange
 object (it reports ``other``); ``decode`` runs in the trusted parent, checks every tag and
@@ -17,6 +18,7 @@ pickle or eval. Standard library only, plus numpy/sympy where the value already 
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import os
 import sys
@@ -120,11 +122,17 @@ def _encode_numpy(value, again):
 
 
 def _encode_fields(value, again):
+    """A message by its fields (dataclasses), or a tf value by its ``x() … w()`` getters."""
     names = getattr(type(value), "__slots__", None) or list(getattr(value, "__dict__", {}))
     fields = {}
     for name in list(names)[:32]:
         if isinstance(name, str) and not name.startswith("_"):
             fields[name] = again(getattr(value, name, None))
+    if not fields:
+        for name in ("x", "y", "z", "w"):
+            getter = getattr(value, name, None)
+            if callable(getter):
+                fields[name] = again(getter())
     return {"t": "object", "type": _type_name(value), "fields": fields}
 
 
@@ -149,6 +157,8 @@ def encode_arg(value):
     if hasattr(value, "shape") and hasattr(value, "tolist"):
         return {"t": "ndarray", "shape": list(value.shape), "dtype": str(value.dtype),
                 "v": [float(v) for v in value.ravel().tolist()]}
+    if dataclasses.is_dataclass(value) and isinstance(getattr(value, "_type", None), str):
+        return {"t": "msg", "type": value._type, "v": dataclasses.asdict(value)}
     raise TypeError(f"cannot pass a {type(value).__name__} to a submission")
 
 
@@ -170,6 +180,10 @@ def decode_arg(data):
         return bool(data["v"])
     if tag == "str":
         return str(data["v"])
+    if tag == "msg":  # a geometry_msgs message, rebuilt by quatlearn.msgs in the child
+        from quatlearn import msgs
+
+        return msgs.from_dict(data["type"], data["v"])
     return None
 
 

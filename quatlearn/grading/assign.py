@@ -7,7 +7,8 @@ A set is a folder ``exercises/<NN-topic>/`` holding::
     student.py      the template (``# quatlearn exercise: <set>`` names its set), ``# %%`` cells
     student.ipynb   the same template as a notebook (``notebook_from_source(student.py)``)
     public.py       ``checks() -> list`` — the checks a student may run
-    hidden.py       ``checks(rng) -> list`` — randomised from the instructor's seed (not shipped)
+    hidden.py       ``checks(rng, public) -> list`` — randomised from the instructor's seed
+                    (not shipped); ``public`` is the loaded public.py, to share its builders
     solution.py     a reference submission (not shipped)
 
 A submission is a ``.py`` file, an ``.ipynb`` notebook (code cells only; lines starting
@@ -70,6 +71,9 @@ class ExerciseSet:
     slides: tuple[int, ...] = ()
     allow: tuple[str, ...] = ()
     forbid: tuple[str, ...] = ()
+    #: attribute names a submission may not use anywhere (methods of allowed classes that
+    #: are the set's answer key, e.g. tf's ``setRPY``)
+    forbid_attributes: tuple[str, ...] = ()
     timeout: float = 3.0
     template: str = "student.py"
 
@@ -84,6 +88,7 @@ class ExerciseSet:
             name=str(data.get("name", Path(path).name)), title=str(data.get("title", "")),
             path=Path(path).resolve(), slides=tuple(data.get("slides", ())),
             allow=tuple(data.get("allow", ())), forbid=tuple(data.get("forbid", ())),
+            forbid_attributes=tuple(data.get("forbid_attributes", ())),
             timeout=float(data.get("timeout", 3.0)), template=str(data.get("template", "student.py")),
         )
 
@@ -95,12 +100,13 @@ class ExerciseSet:
         return list(self._module("public").checks())
 
     def hidden_checks(self, seed: int) -> list:
-        """The hidden checks for ``seed`` (empty where the folder has no hidden.py)."""
+        """The hidden checks for ``seed`` (empty where the folder has no hidden.py);
+        ``hidden.checks(rng, public)`` gets the public module to share its check builders."""
         if not self.has_hidden:
             return []
         import numpy as np
 
-        checks = list(self._module("hidden").checks(np.random.default_rng(seed)))
+        checks = list(self._module("hidden").checks(np.random.default_rng(seed), self._module("public")))
         for check in checks:
             check.hidden = True
         return checks
@@ -324,11 +330,13 @@ def _allowed(name: str, allow: tuple[str, ...], forbid: tuple[str, ...]) -> bool
     return any(name == m or name.startswith(m + ".") or m.startswith(name + ".") for m in allow)
 
 
-def scan_reference_use(source: str, allow=(), forbid=()) -> list[dict]:
+def scan_reference_use(source: str, allow=(), forbid=(), forbid_attributes=()) -> list[dict]:
     """Static uses of quatlearn code the set does not allow, found by parsing (never running)
-    the source: imports, ``quatlearn.x`` attributes, ``__import__``/``import_module`` calls.
+    the source: imports, ``quatlearn.x`` attributes, ``__import__``/``import_module`` calls,
+    and any attribute named in ``forbid_attributes``.
 
-    Each use is ``{"name", "line", "function"}``, ``function`` being the enclosing function
+    Each use is ``{"name", "line", "function", "how"}`` (``how``: "imports" or "uses"),
+    ``function`` being the enclosing function
     (``None`` at module level), after following calls between the submission's own
     functions: a helper that uses reference code taints every function calling it.
     """
@@ -361,12 +369,17 @@ def scan_reference_use(source: str, allow=(), forbid=()) -> list[dict]:
                 found.append(node.args[0].value)
         for name in found:
             if not _allowed(name, allow, forbid):
-                uses.append({"name": name, "line": node.lineno, "function": owner.get(node)})
+                uses.append({"name": name, "line": node.lineno, "function": owner.get(node),
+                             "how": "imports"})
     for node in ast.walk(tree):
         if isinstance(node, ast.Attribute):
             dotted = _dotted(node, aliases)
             if dotted and not _allowed(dotted, allow, forbid):
-                uses.append({"name": dotted, "line": node.lineno, "function": owner.get(node)})
+                uses.append({"name": dotted, "line": node.lineno, "function": owner.get(node),
+                             "how": "uses"})
+            elif node.attr in forbid_attributes:
+                uses.append({"name": f".{node.attr}()", "line": node.lineno,
+                             "function": owner.get(node), "how": "uses"})
     return _spread(tree, _dedupe(uses))
 
 
@@ -405,7 +418,7 @@ def _spread(tree, uses: list[dict]) -> list[dict]:
                 tainted.add(function)
                 via = next(iter(sorted(names & tainted)))
                 first = next(u for u in uses if u["function"] == via)
-                uses.append({"name": first["name"], "line": first["line"], "function": function})
+                uses.append({**first, "function": function})
                 changed = True
     return uses
 

@@ -85,7 +85,7 @@ class FunctionCheck:
 
     def score(self, reply: Reply, context: Context) -> CheckResult:
         if reply.failure:
-            return self._result(0, [f"{reply.failure} (the other checks still ran)"])
+            return self._result(0, [_failure(reply)])
         failures, wrong = [], []
         for index, (case, expected, result) in enumerate(zip(self.cases, self.expected, reply.results)):
             call = f"{self.answer}({', '.join(_show(a) for a in case.args)})"
@@ -189,7 +189,7 @@ class ExpressionCheck:
 
     def score(self, reply: Reply, context: Context) -> CheckResult:
         if reply.failure:
-            return self._result(0, f"{reply.failure} (the other checks still ran)")
+            return self._result(0, _failure(reply))
         result = reply.results[0]
         if not result.ok:
             return self._result(0, error_message(result.error, self.answer, context))
@@ -234,6 +234,12 @@ class ExpressionCheck:
 
 
 Check = FunctionCheck | ExpressionCheck
+
+
+def _failure(reply: Reply) -> str:
+    if reply.during_import:
+        return f"not run: {reply.failure}"
+    return f"{reply.failure} (the other checks still ran)"
 
 
 def error_message(error: dict, answer: str, context: Context) -> str:

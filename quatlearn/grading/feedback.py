@@ -33,7 +33,11 @@ __all__ = [
     "degrees_in",
     "degrees_out",
     "xyzw_out",
+    "xyzw_throughout",
     "wxyz_out",
+    "swapped_sandwich",
+    "transposed",
+    "norm_squared",
     "rpy_wrong_order",
 ]
 
@@ -70,6 +74,17 @@ MESSAGES = {
     "wxyz-order": (
         "components in (w, x, y, z) order; tf::Quaternion and geometry_msgs/Quaternion "
         "take (x, y, z, w), w last"
+    ),
+    "transposed": (
+        "you gave the transpose Rᵀ, which is the inverse rotation (the matrix of q* P q, not "
+        "q P q*); check the signs of the w terms against slide 12"
+    ),
+    "norm-squared": (
+        "you returned ‖q‖²; the magnitude ‖q‖ is its square root (slide 7)"
+    ),
+    "translate-then-rotate": (
+        "you translated first; tf's Transform rotates first and then translates, "
+        "p' = R p + t (slides 14–15)"
     ),
     "rpy-order": (
         "the factors are composed in the wrong order: q = q_z(yaw) q_y(pitch) q_x(roll) "
@@ -174,6 +189,42 @@ def xyzw_out(reference: Callable) -> Mistake:
         return (x, y, z, w)
 
     return mistake("xyzw-order", model)
+
+
+def xyzw_throughout(reference: Callable, quaternions: tuple[int, ...] = (0, 1)) -> Mistake:
+    """Code written for ``(x, y, z, w)``: reads the quaternion arguments at ``quaternions``
+    and returns its quaternion in that order."""
+
+    def model(*args):
+        read = [(a[3], a[0], a[1], a[2]) if i in quaternions else a for i, a in enumerate(args)]
+        w, x, y, z = reference(*read)
+        return (x, y, z, w)
+
+    return mistake("xyzw-order", model)
+
+
+def swapped_sandwich() -> Mistake:
+    """``q* v q`` where ``q v q⁻¹`` was asked for: the rotation the other way."""
+    from quatlearn import scalar
+
+    return mistake("swapped-sandwich", lambda q, v: scalar.rotate(scalar.conjugate(q), v))
+
+
+def transposed(reference: Callable) -> Mistake:
+    """The transpose of the 3×3 matrix ``reference`` gives."""
+
+    def model(*args):
+        rows = reference(*args)
+        return tuple(tuple(rows[r][c] for r in range(3)) for c in range(3))
+
+    return mistake("transposed", model)
+
+
+def norm_squared() -> Mistake:
+    """``‖q‖²`` returned as the magnitude."""
+    from quatlearn import scalar
+
+    return mistake("norm-squared", lambda q: scalar.norm(q) ** 2)
 
 
 def wxyz_out(reference: Callable) -> Mistake:

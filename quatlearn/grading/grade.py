@@ -98,7 +98,8 @@ class Grader:
         )
         context = Context(self._workers[slot], self.limits, submission)
         result.checks = [check.score(reply, context) for check, reply in zip(checks, outcome.replies)]
-        uses = assign.scan_reference_use(submission.source, self.set.allow, self.set.forbid)
+        uses = assign.scan_reference_use(submission.source, self.set.allow, self.set.forbid,
+                                         self.set.forbid_attributes)
         _withhold_credit(result.checks, checks, uses)
         result.output = _summary(self.set, result, outcome, uses, submission)
         result.student_output = outcome.output
@@ -155,9 +156,10 @@ def _withhold_credit(results: list[CheckResult], checks: list, uses: list[dict])
             continue
         old = results[index]
         names = ", ".join(_outermost(u["name"] for u in mine))
+        how = "imports" if any(u["how"] == "imports" for u in mine) else "uses"
         results[index] = CheckResult(
             old.name, 0.0, old.max_score,
-            f"no credit: imports quatlearn's reference code ({names}), which is not allowed "
+            f"no credit: {how} quatlearn's reference code ({names}), which is not allowed "
             f"in this exercise (line {mine[0]['line']})",
             hidden=old.hidden, flags=(*old.flags, "reference-code"),
         )
@@ -172,7 +174,7 @@ def _outermost(names) -> list[str]:
 def _summary(exercise_set: ExerciseSet, result: SubmissionResult, outcome, uses, submission) -> str:
     hidden = [c for c in result.checks if c.hidden]
     lines = [f"{exercise_set.name}: {result.score:g} / {result.max_score:g} points"
-             + (f" ({len(hidden)} hidden checks)" if hidden else "")]
+             + (f" ({len(hidden)} hidden check{'' if len(hidden) == 1 else 's'})" if hidden else "")]
     if outcome.import_error:
         lines.append(f"Your file could not be imported: {outcome.import_error}")
     lines += [f"- {event}" for event in outcome.events]
@@ -188,4 +190,5 @@ def _summary(exercise_set: ExerciseSet, result: SubmissionResult, outcome, uses,
     if any("inconclusive" in c.flags for c in result.checks):
         lines.append("Some answers could not be decided automatically and are flagged for review.")
     lines.append(outcome.sandbox)
+    lines += [f"note: {warning}" for warning in outcome.warnings]
     return "\n".join(lines)

@@ -81,6 +81,8 @@ class Reply:
 
     results: list[CaseResult] = field(default_factory=list)
     failure: str = ""
+    #: the failure is the submission's import failing (so no check could run)
+    during_import: bool = False
     violations: list[dict] = field(default_factory=list)
 
 
@@ -95,6 +97,8 @@ class RunOutcome:
     output: str = ""
     output_bytes: int = 0
     events: list[str] = field(default_factory=list)
+    #: problems of the grading environment itself (for the instructor)
+    warnings: list[str] = field(default_factory=list)
     sandbox: str = ""
     seconds: float = 0.0
     children: int = 0
@@ -416,6 +420,9 @@ def _absorb(step: _Step, first: int, outcome: RunOutcome, requests, limits: Limi
         event = message.get("event")
         if event == "ready":
             ready = True
+            warnings = message.get("warnings")
+            if isinstance(warnings, list) and not outcome.warnings:
+                outcome.warnings = [str(w)[:300] for w in warnings[:5]]
         elif event == "import-failed" and not ready:
             info = message.get("error") if isinstance(message.get("error"), dict) else {}
             _fail_all(outcome, first, import_message(info, limits, submission), info)
@@ -458,7 +465,7 @@ def _fail_all(outcome: RunOutcome, first: int, message: str, info: dict) -> None
     outcome.import_error, outcome.import_error_info = message, info
     for reply in outcome.replies[first:]:
         if not reply.results and not reply.failure:
-            reply.failure = message
+            reply.failure, reply.during_import = message, True
 
 
 def _decode_results(raw, request: Request) -> list[CaseResult]:
@@ -500,6 +507,8 @@ def _death(status: dict, limits: Limits) -> str:
             name = f"signal {number}"
         return f"the process was killed by {name}"
     code = status.get("code")
+    if code == 70:
+        return "the grader's sandbox process failed (an internal error; the log has details)"
     if isinstance(code, int):
         return f"the process exited with code {code} (os._exit or a crash) before answering"
     return "the process ended before answering"

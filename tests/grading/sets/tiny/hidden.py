@@ -5,7 +5,7 @@ from quatlearn.grading import feedback
 from quatlearn.grading.check import Case, FunctionCheck
 
 
-def checks(rng):
+def checks(rng, public):
     cases = [Case((tuple(rng.uniform(-2, 2, 4)), tuple(rng.uniform(-2, 2, 4))), "random") for _ in range(5)]
     return [FunctionCheck("multiply — hidden random pairs", "multiply", scalar.multiply, cases,
                           points=2, returns="a tuple (w, x, y, z)",
