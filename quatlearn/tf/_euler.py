@@ -14,7 +14,6 @@ from __future__ import annotations
 import sys
 
 from .._axes import convention
-
 from .._generated import scalar as formulas
 
 #: ``transformations.py``'s ``_EPS`` (4 ulp of 1): below it ``cos a_j`` or ``sin a_j`` counts as 0
@@ -68,7 +67,7 @@ def angles(m: Rows, axes, function: str) -> tuple[float, float, float]:
         read = (
             formulas.euler_angles_tait_bryan if regular else formulas.euler_angles_tait_bryan_locked
         )
-    ax, ay, az = read(canonical)
+    ax, ay, az = (float(a) for a in read(canonical))
     if c.parity:
         ax, ay, az = -ax, -ay, -az
     if c.frame:

@@ -509,7 +509,8 @@ class Matrix3x3:
         m20 = rows[2][0]
         if abs(m20) >= 1:
             locked = generated.tf_locked_down if m20 < 0 else generated.tf_locked_up
-            return locked(rows)
+            roll, pitch, yaw = (float(a) for a in locked(rows))
+            return roll, pitch, yaw
         pitch = generated.tf_pitch_solutions(rows)[solution_number - 1]
         roll, yaw = generated.tf_roll_yaw(rows, pitch)
         return roll, pitch, yaw

@@ -186,11 +186,10 @@ def quaternion_inverse(quaternion) -> np.ndarray:
 def quaternion_matrix(quaternion) -> np.ndarray:
     """The 4×4 rotation matrix of ``[x, y, z, w]``, divided by ``‖q‖²`` (any non-zero q).
 
-    >>> quaternion_matrix([0, 0, 0, 2]) == quaternion_matrix([0, 0, 0, 1])
-    array([[ True,  True,  True,  True],
-           [ True,  True,  True,  True],
-           [ True,  True,  True,  True],
-           [ True,  True,  True,  True]])
+    >>> quaternion_matrix([0, 0, 0.707, 0.707])[:3, :3].round(12) + 0.0   # slide 16, rounded
+    array([[ 0., -1.,  0.],
+           [ 1.,  0.,  0.],
+           [ 0.,  0.,  1.]])
     """
     where = "quaternion_matrix()"
     q = _wxyz(quaternion, where)

@@ -57,8 +57,8 @@ def test_create_quaternion_msg_from_yaw():
 @given(angle, st.floats(-1.5, 1.5), angle)
 def test_get_yaw_of_quaternion_and_message(roll, pitch, yaw):
     q = tf.createQuaternionFromRPY(roll, pitch, yaw)
-    assert tf.getYaw(q) == pytest.approx(yaw, abs=1e-9)
-    assert tf.getYaw(tf.quaternionTFToMsg(q)) == pytest.approx(yaw, abs=1e-9)
+    for got in (tf.getYaw(q), tf.getYaw(tf.quaternionTFToMsg(q))):
+        assert abs(math.remainder(got - yaw, 2 * math.pi)) < 1e-9  # −π and π are one yaw
 
 
 def test_quaternion_msg_to_tf_unit_is_silent():

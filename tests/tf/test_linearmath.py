@@ -34,6 +34,12 @@ def same_rotation(p: tf.Quaternion, q: tf.Quaternion, tol: float = 1e-12) -> boo
     return min(np.abs(a - b).max(), np.abs(a + b).max()) <= tol
 
 
+def same_angles(a, b, tol: float = 1e-9) -> bool:
+    """Equal as turns: −π and π are the same roll."""
+    difference = np.asarray(a) - np.asarray(b)
+    return bool(np.all(np.abs(np.angle(np.exp(1j * difference))) <= tol))
+
+
 def rows(m: tf.Matrix3x3) -> np.ndarray:
     return np.array([list(m.getRow(i)) for i in range(3)])
 
@@ -378,9 +384,8 @@ def test_matrix_set_rpy_matches_scipy(roll, pitch, yaw):
 def test_get_rpy_matches_scipy_away_from_gimbal_lock(roll, pitch, yaw):
     m = tf.Matrix3x3()
     m.setRPY(roll, pitch, yaw)
-    assert np.allclose(m.getRPY(), (roll, pitch, yaw), atol=1e-9)
-    expected = Rotation.from_matrix(rows(m)).as_euler("xyz")
-    assert np.allclose(m.getRPY(), expected, atol=1e-9)
+    assert same_angles(m.getRPY(), (roll, pitch, yaw))
+    assert same_angles(m.getRPY(), Rotation.from_matrix(rows(m)).as_euler("xyz"))
     assert m.getEulerYPR() == m.getRPY()[::-1]
 
 
@@ -429,6 +434,7 @@ def test_get_rpy_exact_gimbal_lock_sets_yaw_zero():
         assert abs(m.getRow(2).x()) == 1.0
         roll, got_pitch, yaw = m.getRPY()
         assert (roll, got_pitch, yaw) == pytest.approx((combined, pitch, 0.0), abs=1e-12)
+        assert type(yaw) is float
         again = tf.Matrix3x3()
         again.setRPY(roll, got_pitch, yaw)
         assert np.allclose(rows(again), rows(m), atol=1e-12)
