@@ -174,9 +174,10 @@ class Quaternion:
     turns about Y, X, Z (``setEuler``) rather than roll-pitch-yaw, so it is refused with a
     ``TypeError`` that names ``setRPY`` and ``setEuler``.
 
-    ``inverse()`` is tf's: the **conjugate** ``(−x, −y, −z, w)``, which is the inverse only
-    for a unit quaternion. For the true inverse ``q*/‖q‖²`` use ``quatlearn.inverse``
-    (w-first) or :func:`quatlearn.tf.transformations.quaternion_inverse`.
+    ``inverse()`` is tf's (``Quaternion.h`` returns ``Quaternion(-x, -y, -z, w)``): the
+    **conjugate**, which is the inverse only for a unit quaternion. For the true inverse
+    ``q*/‖q‖²`` use ``quatlearn.inverse`` (w-first) or
+    :func:`quatlearn.tf.transformations.quaternion_inverse`.
 
     >>> q = Quaternion(0, 0, 0.707, 0.707)          # slide 16: yaw 90°, not quite unit
     >>> round(q.length(), 6)

@@ -155,3 +155,33 @@ def test_pose_with_ros1_default_orientation_is_value_error():
 def test_bad_input_is_value_error(call, message):
     with pytest.raises(ValueError, match=message):
         call()
+
+
+ISSUE_NAMES = {
+    tf.Vector3: "x y z getX getY getZ setX setY setZ dot cross length length2 normalized "
+    "normalize angle rotate __add__ __sub__ __mul__ __truediv__",
+    tf.Quaternion: "x y z w setRPY setRotation getAngle getAxis length length2 normalize "
+    "normalized inverse dot angle angleShortestPath slerp getIdentity __mul__ __add__ "
+    "__sub__ __truediv__ __eq__",
+    tf.Matrix3x3: "getRPY setRPY getRotation inverse transpose getRow __mul__",
+    tf.Transform: "setOrigin setRotation getOrigin getRotation getBasis setIdentity "
+    "getIdentity inverse __mul__",
+}
+FREE_FUNCTIONS = (
+    "createQuaternionFromYaw createQuaternionFromRPY createIdentityQuaternion "
+    "createQuaternionMsgFromYaw createQuaternionMsgFromRollPitchYaw createQuaternionMsgFromRPY "
+    "getYaw quatRotate quaternionMsgToTF quaternionTFToMsg pointMsgToTF pointTFToMsg "
+    "poseMsgToTF poseTFToMsg vector3MsgToTF vector3TFToMsg"
+)
+
+
+@pytest.mark.parametrize("cls", list(ISSUE_NAMES), ids=lambda cls: cls.__name__)
+def test_every_tf_method_name_exists(cls):
+    assert [
+        name for name in ISSUE_NAMES[cls].split() if not callable(getattr(cls, name, None))
+    ] == []
+
+
+def test_every_tf_free_function_exists_and_is_exported():
+    assert [name for name in FREE_FUNCTIONS.split() if name not in tf.__all__] == []
+    assert all(callable(getattr(tf, name)) for name in FREE_FUNCTIONS.split())
