@@ -189,10 +189,12 @@ def test_euler_matrix_matches_scipy(axes, angles):
 @given(q=xyzw())
 def test_euler_from_quaternion_matches_transforms3d(axes, q):
     ours = tft.euler_from_quaternion(q, axes)
-    x, y, z, w = q / np.linalg.norm(q)
-    assert same_angles(ours, euler3d.quat2euler((w, x, y, z), axes))
     again = tft.quaternion_from_euler(*ours, axes=axes)
     assert same_quaternion_rotation(again, q, tol=1e-9)
+    lock = math.sin(ours[1]) if AXES[axes][2] else math.cos(ours[1])
+    if abs(lock) > 1e-3:  # near gimbal lock the angles are ill-conditioned: rotations only
+        x, y, z, w = q / np.linalg.norm(q)
+        assert same_angles(ours, euler3d.quat2euler((w, x, y, z), axes))
 
 
 @pytest.mark.parametrize("axes", ["sxyz", "rzyx", "szyz", "rxyx"])
