@@ -43,10 +43,11 @@ AXIS_COLORS = ("tab:red", "tab:green", "tab:blue")
 
 
 def figure_3d(*titles: str, flat: tuple[int, ...] = (), charts: tuple[int, ...] = (),
-              limit: float = 1.3, size: float = 3.6, view=(25, -60)):
+              limit: float = 1.3, center=(0.0, 0.0, 0.0), size: float = 3.6, view=(25, -60)):
     """A figure with one panel per title: 3-D, except the indices in ``flat`` (a 2-D drawing
     with equal scales and no axes) and in ``charts`` (an ordinary 2-D chart).
 
+    3-D panels show the cube ``center ± limit``, seen from ``view`` (elevation, azimuth).
     Returns ``(fig, ax)`` for one title, else ``(fig, [ax, ...])``.
     """
     fig = plt.figure(figsize=(size * len(titles), size))
@@ -64,8 +65,8 @@ def figure_3d(*titles: str, flat: tuple[int, ...] = (), charts: tuple[int, ...] 
             ax.axis("off")
         else:
             ax = fig.add_subplot(1, len(titles), number + 1, projection="3d")
-            for setter in (ax.set_xlim, ax.set_ylim, ax.set_zlim):
-                setter(-limit, limit)
+            for setter, middle in zip((ax.set_xlim, ax.set_ylim, ax.set_zlim), center):
+                setter(middle - limit, middle + limit)
             ax.set_box_aspect((1, 1, 1))
             ax.set_xlabel("x")
             ax.set_ylabel("y")

@@ -13,7 +13,7 @@
 # %%
 import numpy as np
 import sympy as sp
-from IPython.display import Math, display
+from IPython.display import Markdown, Math, display
 
 import quatlearn as ql
 import quatlearn.scalar as qs
@@ -56,11 +56,25 @@ for step in identities.steps:
         display(Math(rf"\text{{{step.text}:}}\quad {step.latex}"))
 
 # %% [markdown]
+# The derivation records the slide's wording as an **erratum**, with the step that refutes it
+# (marked ✗): if $i$ were equal to $j$, then $ij = i^2 = -1$; but the table it derives says $ij = k$.
+
+# %%
+erratum = identities.errata[0]
+print(f"Erratum, slide {erratum.slide}: the slide says '{erratum.printed}';")
+print(f"  in fact {erratum.correct}.")
+print(" ", erratum.explanation)
+for step in identities.steps:
+    if step.holds is False:
+        display(Markdown(f"*{step.text}* ✗"), Math(step.latex))
+
+# %% [markdown]
 # Check: each unit squares to $-1$ (with quatlearn's Hamilton product), the three are not equal,
 # and if they were, $ij$ would be $-1$ — but it is $k$.
 
 # %%
 minus_one = -one
+assert erratum.slide == 3
 for name, unit in {"i": i, "j": j, "k": k}.items():
     assert np.array_equal(ql.multiply(unit, unit), minus_one), name
     assert identities.result[(name, name)] == "-1"         # the derivation's table agrees
@@ -78,7 +92,7 @@ print("i² = j² = k² = ijk = −1, and i, j, k are three different numbers")
 # %%
 # Try it: any unit "pure" quaternion squares to −1
 u = np.array([0.0, 0.6, 0.0, 0.8])
-print("u u =", ql.multiply(u, u))
+print("u u =", ql.multiply(u, u).round(12) + 0.0)
 
 # %% [markdown]
 # ## Slide 4 — Multiplication identities

@@ -13,7 +13,6 @@
 # axis, fingers curl the positive way). Angles in radians.
 
 # %%
-import matplotlib.pyplot as plt
 import numpy as np
 import sympy as sp
 from figures import (
