@@ -55,9 +55,13 @@ def test_derive_check_exits_1_on_a_mismatch(monkeypatch, capsys):
 def test_tour_walks_the_slides_and_shows_the_erratum():
     result = run_cli("tour")
     assert result.returncode == 0, result.stderr
-    for slide in ("Slide 3–4", "Slide 7", "Slide 11–12", "Slide 13"):
+    for slide in ("Slide 3–4", "Slide 7", "Slide 11–12", "Slide 13", "Slides 14–15", "Slide 16",
+                  "Slide 17", "Slides 18–20"):
         assert slide in result.stdout
-    assert "Erratum, slide 7" in result.stdout and "‖q‖²" in result.stdout
+    for erratum in ("Erratum, slide 3", "Erratum, slide 7", "Erratum, slide 19"):
+        assert erratum in result.stdout
+    assert "‖q‖²" in result.stdout and "rosmsg" in result.stdout
+    assert "✓ all" in result.stdout and "✗" not in result.stdout
 
 
 def test_codegen_check_report_and_c_target(tmp_path, capsys):

@@ -1,11 +1,15 @@
-"""``quatlearn tour``: walk through the slides in order, each claim next to its derivation.
+"""``quatlearn tour``: walk through the slides in order, each claim next to what shows it.
 
-For every slide group: what the slide claims, what sympy derives, and ✓ or the erratum.
+Slides 3–13: what the slide claims, what sympy derives, and ✓ or the erratum. Slides 14–20:
+the slide's tf and message code run through ``quatlearn.tf`` / ``quatlearn.msgs``, checked
+against the derived numeric core. Exit 1 if anything disagrees.
 """
 
 from __future__ import annotations
 
 import argparse
+import math
+from dataclasses import dataclass, field
 
 import sympy as sp
 from rich.console import Console
@@ -27,13 +31,22 @@ CLAIMS = (
 )
 
 
+@dataclass
+class Stop:
+    """One panel of the tour."""
+
+    title: str
+    lines: list[str] = field(default_factory=list)
+    ok: bool = True
+
+
 def register(subparsers: argparse._SubParsersAction) -> None:
     parser = subparsers.add_parser("tour", help="Walk through the slides with their derivations.")
     parser.set_defaults(func=run)
 
 
-def _for_slides(slides: tuple[int, ...]) -> list[derive.Derivation]:
-    return [d for d in map(derive.get, derive.names()) if set(d.slides) & set(slides)]
+def _slide_title(slides: tuple[int, ...]) -> str:
+    return f"Slide {slides[0]}" + (f"–{slides[-1]}" if len(slides) > 1 else "")
 
 
 def _summary(result) -> str:
@@ -42,33 +55,108 @@ def _summary(result) -> str:
     return sp.pretty(result, use_unicode=True)
 
 
-def run(args: argparse.Namespace) -> int:
-    console = Console()
-    failed = 0
+def _derivation_stops() -> list[Stop]:
+    stops = []
     for slides, claim in CLAIMS:
-        for derivation in _for_slides(slides):
+        for derivation in (derive.get(n) for n in derive.names()):
+            if not set(derivation.slides) & set(slides):
+                continue
+            stop = Stop(f"{_slide_title(slides)}: {derivation.title}")
+            stop.lines += [
+                f"[bold]The slide says:[/] {claim}",
+                f"[bold]Derived in {len(derivation.steps)} steps[/] "
+                f"(`quatlearn derive {derivation.name}`):",
+                _summary(derivation.result),
+            ]
             try:
                 derivation.check()
-                verdict = "[green]✓ the derivation agrees with the slide[/]"
+                stop.lines.append("[green]✓ the derivation agrees with the slide[/]")
             except (SlideMismatchError, DerivationError) as error:
-                failed += 1
-                verdict = f"[red]✗ {error}[/]"
-            body = [
-                f"[bold]The slide says:[/] {claim}",
-                f"[bold]Derived in {len(derivation.steps)} steps[/] (`quatlearn derive {derivation.name}`):",
-                _summary(derivation.result),
-                verdict,
-            ]
-            body += [
+                stop.ok = False
+                stop.lines.append(f"[red]✗ {error}[/]")
+            stop.lines += [
                 f"[yellow]Erratum, slide {e.slide}:[/] the slide prints {e.printed}, but the "
                 f"derivation gives {e.correct}. {e.explanation} {e.counterexample}"
                 for e in derivation.errata
             ]
-            title = f"Slide {slides[0]}" + (f"–{slides[-1]}" if len(slides) > 1 else "")
-            console.print(Panel("\n".join(body), title=f"{title}: {derivation.title}", expand=False), highlight=False)
+            stops.append(stop)
+    return stops
+
+
+def _check(stop: Stop, text: str, holds: bool) -> None:
+    stop.lines.append(f"[green]✓[/] {text}" if holds else f"[red]✗[/] {text}")
+    stop.ok &= holds
+
+
+def _tf_stops() -> list[Stop]:
+    """Slides 14–20, run with quatlearn.tf and quatlearn.msgs and checked against the core."""
+    import numpy as np
+
+    import quatlearn as ql
+
+    from .. import msgs, tf
+    from ..derive import slides
+
+    transform = Stop("Slides 14–15: tf::Transform, Vector3, Quaternion")
+    t = tf.Transform()
+    t.setOrigin(tf.Vector3(*slides.SLIDE_15_ORIGIN))
+    t.setRotation(tf.Quaternion(*slides.SLIDE_15_IDENTITY_XYZW))
+    moved = t * tf.Vector3(0, 2, 0)
+    transform.lines.append("transform.setOrigin(tf::Vector3(1, 0, 0)); "
+                           "transform.setRotation(tf::Quaternion(0, 0, 0, 1));")
+    _check(transform, f"the point (0, 2, 0) moves to ({moved.x():g}, {moved.y():g}, {moved.z():g}):"
+           " translated by 1 m in x, not turned", (moved.x(), moved.y(), moved.z()) == (1, 2, 0))
+
+    yaw = Stop("Slide 16: a yaw of 90°")
+    typed = tf.Quaternion(*slides.SLIDE_16_YAW_90_XYZW)
+    helper = tf.createQuaternionFromYaw(math.pi / 2)
+    yaw.lines.append(f"tf::Quaternion(0, 0, 0.707, 0.707) has length {typed.length():.6f}, "
+                     "not 1; tf's setRotation divides by length², so the turn is still exact")
+    t.setRotation(typed)
+    exact = t.getBasis() * tf.Vector3(1, 0, 0)
+    _check(yaw, f"createQuaternionFromYaw(M_PI / 2) = (x, y, z, w) = "
+           f"({helper.x():.4f}, {helper.y():.4f}, {helper.z():.4f}, {helper.w():.4f})",
+           np.allclose([helper.z(), helper.w()], [math.sqrt(0.5)] * 2, atol=1e-15))
+    _check(yaw, f"both turn x into y: ({exact.x():.3g}, {exact.y():.3g}, {exact.z():.3g})",
+           np.allclose([exact.x(), exact.y(), exact.z()], [0, 1, 0], atol=1e-15))
+
+    rpy = Stop("Slide 17: createQuaternionFromRPY(0.2, 0.5, 1.0)")
+    q = tf.createQuaternionFromRPY(*slides.SLIDE_17_RPY)
+    formula = sp.lambdify(sp.symbols("phi theta psi", real=True), list(slides.slide_13_rpy()))
+    by_slide_13 = formula(*slides.SLIDE_17_RPY)
+    rpy.lines.append(f"(x, y, z, w) = ({q.x():.6f}, {q.y():.6f}, {q.z():.6f}, {q.w():.6f})")
+    _check(rpy, "equals slide 13's formula evaluated at (0.2, 0.5, 1.0)",
+           np.allclose([q.w(), q.x(), q.y(), q.z()], by_slide_13, atol=1e-15))
+    _check(rpy, "and quatlearn.from_rpy (w-first core) gives the same numbers",
+           np.allclose(ql.to_xyzw(ql.from_rpy(*slides.SLIDE_17_RPY)), [q.x(), q.y(), q.z(), q.w()],
+                       atol=1e-15))
+
+    messages = Stop("Slides 18–20: quaternions in ROS messages")
+    shown = msgs.show("geometry_msgs/Pose")
+    messages.lines.append("rosmsg show geometry_msgs/Pose:\n" + shown)
+    _check(messages, "matches the terminal on slide 19", shown == slides.SLIDE_19_POSE)
+    messages.lines.append("[yellow]Erratum, slide 19:[/] the command is `rosmsg`, not `rosmmsg`; "
+                          "quatlearn's is `quatlearn msg show TYPE`.")
+    message = tf.createQuaternionMsgFromRPY(*slides.SLIDE_17_RPY)
+    _check(messages, "createQuaternionMsgFromRPY(0.2, 0.5, 1.0) gives the geometry_msgs/Quaternion "
+           "of slide 17 (tf's own name is createQuaternionMsgFromRollPitchYaw)",
+           (message.x, message.y, message.z, message.w) == (q.x(), q.y(), q.z(), q.w()))
+    return [transform, yaw, rpy, messages]
+
+
+def run(args: argparse.Namespace) -> int:
+    console = Console()
+    stops = _derivation_stops() + _tf_stops()
+    for stop in stops:
+        console.print(Panel("\n".join(stop.lines), title=stop.title, expand=False), highlight=False)
     beyond = [derive.get(n) for n in derive.names() if not derive.get(n).slides]
     console.print(
         "[bold]Beyond the slides:[/] " + ", ".join(f"{d.name} ({d.title})" for d in beyond)
-        + ". Next: `quatlearn derive NAME`, the notebooks in notebooks/, and `quatlearn codegen`."
+        + ".\nNext: `quatlearn derive NAME`, the notebooks in notebooks/, `quatlearn codegen`."
     )
-    return 1 if failed else 0
+    failed = [s.title for s in stops if not s.ok]
+    if failed:
+        console.print(f"[red]✗ {len(failed)} stop(s) disagree:[/] {', '.join(failed)}")
+        return 1
+    console.print(f"[green]✓ all {len(stops)} stops agree with the slides (errata shown)[/]")
+    return 0

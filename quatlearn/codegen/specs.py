@@ -205,8 +205,8 @@ def _euler_specs(matrix: Argument) -> tuple[FunctionSpec, ...]:
         ("tf_pitch_solutions", "tf_pitch_solutions", (matrix,), "tf getRPY's two pitches."),
         ("tf_roll_yaw", "tf_roll_yaw", (matrix, _scalar("pitch", a_j, "radians")),
          "tf getRPY's roll and yaw for one pitch."),
-        ("tf_locked_down", "tf_locked_down", (matrix,), "tf getRPY at m20 = 1."),
-        ("tf_locked_up", "tf_locked_up", (matrix,), "tf getRPY at m20 = −1."),
+        ("tf_locked_down", "tf_locked_down", (matrix,), "tf getRPY at m20 = −1 (pitch +90°)."),
+        ("tf_locked_up", "tf_locked_up", (matrix,), "tf getRPY at m20 = +1 (pitch −90°)."),
     )
     return tuple(
         FunctionSpec(name, "euler-angles", result, arguments, summary, targets=("python",))
