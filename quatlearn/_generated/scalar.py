@@ -652,7 +652,7 @@ def tf_roll_yaw(m, pitch):
 
 
 def tf_locked_down(m):
-    """tf getRPY at m20 = 1. (m: (m00, m01, …, m22), row-major; derivation 'euler-angles')."""
+    """tf getRPY at m20 = −1 (pitch +90°). (m: (m00, m01, …, m22), row-major; derivation 'euler-angles')."""
     try:
         (_, m01, m02), (_, _, _), (_, _, _) = m
         return (
@@ -665,7 +665,7 @@ def tf_locked_down(m):
 
 
 def tf_locked_up(m):
-    """tf getRPY at m20 = −1. (m: (m00, m01, …, m22), row-major; derivation 'euler-angles')."""
+    """tf getRPY at m20 = +1 (pitch −90°). (m: (m00, m01, …, m22), row-major; derivation 'euler-angles')."""
     try:
         (_, m01, m02), (_, _, _), (_, _, _) = m
         return (
