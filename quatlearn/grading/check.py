@@ -86,12 +86,14 @@ class FunctionCheck:
     def score(self, reply: Reply, context: Context) -> CheckResult:
         if reply.failure:
             return self._result(0, [_failure(reply)])
-        failures, wrong = [], []
+        failures, wrong, raised = [], [], set()
         for index, (case, expected, result) in enumerate(zip(self.cases, self.expected, reply.results)):
             call = f"{self.answer}({', '.join(_show(a) for a in case.args)})"
             label = f" [{case.label}]" if case.label else ""
             if not result.ok:
-                failures.append(f"{call}{label}: {error_message(result.error, self.answer, context)}")
+                message = error_message(result.error, self.answer, context)
+                raised.add(message)
+                failures.append(f"{call}{label}: {message}")
                 continue
             value = self.convert(result.value) if self.convert else result.value
             got, problem = _numbers(value, expected, self.returns)
@@ -103,9 +105,12 @@ class FunctionCheck:
                 wrong.append((index, got))
         passed = len(self.cases) - len(failures)
         lines = [f"passed {passed} of {len(self.cases)} cases"] if self.cases else []
-        lines += [f"✗ {text}" for text in failures[:SHOWN]]
-        if len(failures) > SHOWN:
-            lines.append(f"… and {len(failures) - SHOWN} more")
+        if passed == 0 and len(raised) == 1 and len(failures) == len(self.cases) > 1:
+            lines.append(f"✗ every case: {raised.pop()}")  # e.g. not implemented yet
+        else:
+            lines += [f"✗ {text}" for text in failures[:SHOWN]]
+            if len(failures) > SHOWN:
+                lines.append(f"… and {len(failures) - SHOWN} more")
         found = self._recognise(wrong) if wrong and len(wrong) == len(failures) else None
         if found:
             lines.append(f"Mistake: {found.message}")

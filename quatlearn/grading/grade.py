@@ -28,7 +28,7 @@ from .assign import ExerciseSet
 from .check import Context
 from .equivalence import Equivalence
 from .report import CheckResult, SubmissionResult
-from .run import OUTPUT_CAP, Limits, Submission, run_submission
+from .run import OUTPUT_CAP, PRELOAD, Limits, Submission, run_submission
 
 __all__ = ["Options", "Grader"]
 
@@ -94,7 +94,8 @@ class Grader:
             return result
         outcome = run_submission(
             submission, [check.request() for check in checks], limits=self.limits,
-            allow=self.set.allow, forbid=self.set.forbid, slot=slot,
+            allow=self.set.allow, forbid=self.set.forbid, preload=PRELOAD + self.set.allow,
+            slot=slot,
         )
         context = Context(self._workers[slot], self.limits, submission)
         result.checks = [check.score(reply, context) for check, reply in zip(checks, outcome.replies)]

@@ -1,0 +1,37 @@
+# quatlearn exercise: 05-rpy
+# A reference submission: scores full marks.
+import math
+
+import sympy as sp
+
+phi, theta, psi = sp.symbols("phi theta psi")
+
+
+def _product(p, q):
+    pw, px, py, pz = p
+    qw, qx, qy, qz = q
+    return (pw * qw - px * qx - py * qy - pz * qz, pw * qx + px * qw + py * qz - pz * qy,
+            pw * qy - px * qz + py * qw + pz * qx, pw * qz + px * qy - py * qx + pz * qw)
+
+
+def _about(axis, angle, cos=sp.cos, sin=sp.sin):
+    return (cos(angle / 2), *(a * sin(angle / 2) for a in axis))
+
+
+RPY_QUATERNION = tuple(sp.expand(c) for c in _product(
+    _product(_about((0, 0, 1), psi), _about((0, 1, 0), theta)), _about((1, 0, 0), phi)))
+
+
+def from_rpy(roll, pitch, yaw):
+    qx = _about((1, 0, 0), roll, math.cos, math.sin)
+    qy = _about((0, 1, 0), pitch, math.cos, math.sin)
+    qz = _about((0, 0, 1), yaw, math.cos, math.sin)
+    return _product(_product(qz, qy), qx)
+
+
+def to_rpy(q):
+    w, x, y, z = q
+    roll = math.atan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y))
+    pitch = math.asin(max(-1.0, min(1.0, 2 * (w * y - x * z))))
+    yaw = math.atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))
+    return (roll, pitch, yaw)

@@ -1,0 +1,52 @@
+# %% [markdown]
+# # Exercise set 05 — roll, pitch, yaw (slide 13)
+#
+# Roll `φ` turns about x, pitch `θ` about y, yaw `ψ` about z, all in **radians**; the
+# quaternion is `q = q_z(ψ) q_y(θ) q_x(φ)` — roll first, then pitch, then yaw, about the
+# fixed axes, as tf's `setRPY` does. Quaternions are tuples `(w, x, y, z)`, **w first**.
+# Fill in every function that raises `NotImplementedError` and every answer that is `None`,
+# then run
+#
+#     quatlearn check student.py
+#
+# You may use `math`, `numpy` and `sympy`; quatlearn's own quaternion code is off limits.
+
+# %%
+# quatlearn exercise: 05-rpy
+import sympy as sp
+
+phi, theta, psi = sp.symbols("phi theta psi")
+
+# %% [markdown]
+# ## Task 1 — slide 13's formula in symbols
+#
+# Give the quaternion of roll `phi`, pitch `theta`, yaw `psi` as a tuple of four sympy
+# expressions `(w, x, y, z)`. (Multiplying the three single-axis quaternions with sympy,
+# in the right order, is a fine way to get it.)
+
+# %%
+RPY_QUATERNION = None
+
+# %% [markdown]
+# ## Task 2 — with numbers
+#
+# Slide 17's example: roll 0.2, pitch 0.5, yaw 1.0 radians. Slide 16: yaw 90° gives
+# `w = z = 0.707`.
+
+# %%
+def from_rpy(roll, pitch, yaw):
+    """The unit quaternion (w, x, y, z) of the given roll, pitch and yaw (radians)."""
+    raise NotImplementedError
+
+
+# %% [markdown]
+# ## Task 3 — back to angles
+#
+# Return `(roll, pitch, yaw)` in radians for a unit quaternion `q`. Any angles that give
+# back the same rotation are accepted; at pitch ±90° (gimbal lock) roll and yaw are not
+# unique, and any valid pair is fine.
+
+# %%
+def to_rpy(q):
+    """(roll, pitch, yaw) in radians of the unit quaternion ``q``."""
+    raise NotImplementedError

@@ -1,0 +1,7 @@
+# Written for (x, y, z, w), as in tf or scipy.
+# expect: multiply — identity and non-unit -> xyzw-order
+def multiply(p, q):
+    px, py, pz, pw = p
+    qx, qy, qz, qw = q
+    return (pw * qx + px * qw + py * qz - pz * qy, pw * qy - px * qz + py * qw + pz * qx,
+            pw * qz + px * qy - py * qx + pz * qw, pw * qw - px * qx - py * qy - pz * qz)

@@ -1,0 +1,13 @@
+# Uses the conjugate as the inverse, which is right only for unit quaternions.
+# expect: inverse — unit and non-unit -> conjugate-as-inverse
+# expect: INVERSE -> conjugate-as-inverse
+import sympy as sp
+
+w, x, y, z = sp.symbols("w x y z")
+
+
+def inverse(q):
+    return (q[0], -q[1], -q[2], -q[3])
+
+
+INVERSE = (w, -x, -y, -z)

@@ -1,0 +1,7 @@
+# The matrix of q v q* without the division by ‖q‖²: wrong for a non-unit q.
+# expect: to_matrix — identity -> conjugate-as-inverse
+def to_matrix(q):
+    w, x, y, z = q
+    return ((w * w + x * x - y * y - z * z, 2 * (x * y - w * z), 2 * (x * z + w * y)),
+            (2 * (x * y + w * z), w * w - x * x + y * y - z * z, 2 * (y * z - w * x)),
+            (2 * (x * z - w * y), 2 * (w * x + y * z), w * w - x * x - y * y + z * z))

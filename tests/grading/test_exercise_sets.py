@@ -1,0 +1,132 @@
+"""The six exercise sets: solution.py scores full marks, student.py scores 0 (as a file and
+as its notebook), and each realistic wrong submission in ``mistakes/<set>/`` gets the
+feedback its ``# expect:`` lines name."""
+
+from __future__ import annotations
+
+import json
+import re
+from pathlib import Path
+
+import pytest
+
+from quatlearn.grading import assign, feedback
+from quatlearn.grading.grade import Grader, Options
+from quatlearn.grading.run import Submission
+
+ROOT = Path(__file__).parents[2]
+SETS = sorted(p.name for p in (ROOT / "exercises").iterdir() if (p / "manifest.json").is_file())
+MISTAKES = Path(__file__).parent / "mistakes"
+EXPECT = re.compile(r"^# expect(-no-credit)?: (.+?) -> (\S+)$", re.MULTILINE)
+
+
+@pytest.fixture(scope="module")
+def graders():
+    opened: dict[str, Grader] = {}
+
+    def get(name: str) -> Grader:
+        if name not in opened:
+            opened[name] = Grader(assign.find_set(str(ROOT / "exercises" / name)), Options(seed=11))
+        return opened[name]
+
+    yield get
+    for grader in opened.values():
+        grader.close()
+
+
+def test_there_are_six_sets_one_per_slide_group():
+    assert SETS == ["01-fundamentals", "02-product-matrix-inverse", "03-rotation",
+                    "04-rotation-matrix", "05-rpy", "06-tf-messages"]
+
+
+@pytest.mark.parametrize("name", SETS)
+def test_solution_scores_full_marks(graders, name):
+    result = graders(name).grade(ROOT / "exercises" / name / "solution.py")
+    failed = {c.name: c.output for c in result.checks if not c.passed}
+    assert failed == {} and result.score == result.max_score > 0
+
+
+@pytest.mark.parametrize("name", SETS)
+def test_student_template_scores_zero_as_file_and_as_notebook(graders, name):
+    folder = ROOT / "exercises" / name
+    for path in (folder / "student.py", folder / "student.ipynb"):
+        result = graders(name).grade(path)
+        assert result.score == 0, path
+        assert not result.output.startswith("Your file could not be imported"), path
+
+
+@pytest.mark.parametrize("name", SETS)
+def test_notebook_matches_the_template(name):
+    folder = ROOT / "exercises" / name
+    expected = assign.notebook_from_source((folder / "student.py").read_text(encoding="utf-8"))
+    assert json.loads((folder / "student.ipynb").read_text(encoding="utf-8")) == expected
+
+
+@pytest.mark.parametrize("name", SETS)
+def test_manifest_counts_and_marker_match_the_checks(name):
+    exercise_set = assign.find_set(str(ROOT / "exercises" / name))
+    manifest = json.loads((exercise_set.path / "manifest.json").read_text())
+    assert manifest["public_checks"] == len(exercise_set.public_checks())
+    assert manifest["hidden_checks"] == len(exercise_set.hidden_checks(1))
+    assert assign.set_of_file(exercise_set.path / "student.py") == name
+    assert assign.set_of_file(exercise_set.path / "student.ipynb") == name
+
+
+def test_mixes_symbolic_and_numeric_answers_in_every_set():
+    from quatlearn.grading.check import ExpressionCheck, FunctionCheck
+
+    for name in SETS:
+        kinds = {type(c) for c in assign.find_set(str(ROOT / "exercises" / name)).public_checks()}
+        assert kinds == {ExpressionCheck, FunctionCheck}, name
+
+
+def test_solution_as_a_notebook_scores_full_marks(graders):
+    source = (ROOT / "exercises" / "03-rotation" / "solution.py").read_text()
+    notebook = json.dumps(assign.notebook_from_source(source))
+    result = graders("03-rotation").grade(assign.notebook_source(notebook, "solution"))
+    assert result.score == result.max_score
+
+
+def test_hidden_checks_depend_on_the_seed():
+    exercise_set = assign.find_set(str(ROOT / "exercises" / "01-fundamentals"))
+    first, again, other = (exercise_set.hidden_checks(s)[0].cases for s in (1, 1, 2))
+    assert first == again and first != other
+
+
+def _expectations():
+    for path in sorted(MISTAKES.glob("*/*.py")):
+        for no_credit, check, mistake in EXPECT.findall(path.read_text(encoding="utf-8")):
+            yield pytest.param(path.parent.name, path, check, mistake, bool(no_credit),
+                               id=f"{path.parent.name}-{path.stem}-{check.split(' ')[0]}")
+
+
+@pytest.mark.parametrize("name, path, check, mistake, no_credit", list(_expectations()))
+def test_realistic_wrong_submission_gets_its_feedback(graders, name, path, check, mistake, no_credit):
+    result = graders(name).grade(path)
+    found = next(c for c in result.checks if c.name.startswith(check) and not c.hidden)
+    assert not found.passed
+    if no_credit:
+        assert found.score == 0 and f"reference code ({mistake})" in found.output
+    else:
+        assert found.mistake == mistake
+        assert f"Mistake: {feedback.MESSAGES[mistake]}" in found.output
+
+
+def test_every_classic_mistake_is_recognised_somewhere():
+    named = {mistake for path in MISTAKES.glob("*/*.py")
+             for no_credit, _, mistake in EXPECT.findall(path.read_text(encoding="utf-8"))
+             if not no_credit}
+    assert {"swapped-product", "norm-not-squared", "conjugate-as-inverse", "full-angle",
+            "degrees", "xyzw-order", "rpy-order"} <= named
+
+
+def test_release_writes_student_files_only(tmp_path):
+    written = assign.release(tmp_path, [assign.find_set(str(ROOT / "exercises" / n)) for n in SETS])
+    names = {p.name for p in written}
+    assert names == set(assign.STUDENT_FILES)
+    assert not list(tmp_path.rglob("solution.py")) and not list(tmp_path.rglob("hidden.py"))
+
+
+def test_submission_object_can_be_graded_directly(graders):
+    result = graders("01-fundamentals").grade(Submission("PRODUCT_X = 'w1*x2 + x1*w2 + y1*z2 - z1*y2'\n"))
+    assert next(c for c in result.checks if c.name.startswith("PRODUCT_X")).passed
