@@ -142,6 +142,40 @@ def _zero_error(function: str, signature, arrays) -> ValueError:
     return ValueError(f"{function}(): division by zero (degenerate input)")
 
 
+def _fast_path(function: str, kernel: str, arguments: tuple, out) -> np.ndarray | None:
+    """The whole call for C-contiguous float64 rows of one length on the numba backend.
+
+    Returns None (and does nothing) for anything else, which then takes the general path.
+    """
+    signature, trailing = SIGNATURES[kernel]
+    first = arguments[0]
+    if type(first) is not np.ndarray or first.dtype != np.float64 or not first.ndim:
+        return None
+    if _backend.name() != "numba":
+        return None
+    n = first.shape[0]
+    for (_, size), array in zip(signature, arguments):
+        if (
+            type(array) is not np.ndarray
+            or array.dtype != np.float64
+            or array.shape != ((n, size) if size else (n,))
+            or not array.flags.c_contiguous
+        ):
+            return None  # matrices arrive as (n, 3, 3) and fail here: the general path reshapes
+    expected = (n,) + trailing
+    if out is None:
+        out = np.empty(expected)
+    elif not (type(out) is np.ndarray and out.shape == expected and out.dtype == np.float64
+              and out.flags.c_contiguous and out.flags.writeable):
+        return None
+    target = out.reshape(n, 9) if trailing == (3, 3) else out
+    try:
+        _backend.numba_kernel(kernel, n >= _backend.PARALLEL_THRESHOLD)(*arguments, target)
+    except ZeroDivisionError:
+        raise _zero_error(function, signature, list(arguments)) from None
+    return out
+
+
 def apply(function: str, arguments: tuple, out=None, kernel: str | None = None) -> np.ndarray:
     """Check, broadcast, allocate and run: the whole path of one batched call.
 
@@ -149,5 +183,8 @@ def apply(function: str, arguments: tuple, out=None, kernel: str | None = None) 
     public name that error messages use).
     """
     kernel = kernel or function
+    result = _fast_path(function, kernel, arguments, out)
+    if result is not None:
+        return result
     arrays, shape, dtype = prepare(function, kernel, arguments)
     return run(function, kernel, arrays, shape, output(function, kernel, shape, dtype, out))
