@@ -173,10 +173,10 @@ point = np.array([0.9, -0.6, 0.3])
 moved = ql.rotate(q, point)
 centre = np.dot(point, axis) * axis                     # the foot of P on the axis
 
-fig, ax = figure_3d("a point rotated: P_B = q P_A q*", size=4.4)
+fig, ax = figure_3d(r"a point rotated: $P_B = q\,P_A\,q^*$", size=4.4)
 draw_vector(ax, 1.3 * axis, color="black", label="a", width=3)
-draw_points(ax, point, color="tab:orange", label="P_A")
-draw_points(ax, moved, color="tab:purple", label="P_B")
+draw_points(ax, point, color="tab:orange", label="$P_A$")
+draw_points(ax, moved, color="tab:purple", label="$P_B$")
 path = draw_arc(ax, axis, angle, point - centre, center=centre, color="gray", width=2)
 ax.text(*path[len(path) // 2] * 1.1, "β", color="gray", fontsize=12)
 for end in (point, moved):
