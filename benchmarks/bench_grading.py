@@ -63,7 +63,7 @@ def main() -> int:
         command = [sys.executable, "-m", "quatlearn", "grade", str(set_dir), str(folder),
                    "--out", str(out), "--jobs", str(args.jobs), "--seed", "1"]
         started = time.perf_counter()
-        done = subprocess.run(command, capture_output=True, text=True)
+        done = subprocess.run(command, capture_output=True, text=True, check=False)
         wall = time.perf_counter() - started
         if done.returncode != 0:
             print(done.stdout, done.stderr, file=sys.stderr)

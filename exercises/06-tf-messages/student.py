@@ -12,11 +12,11 @@
 
 # %%
 # quatlearn exercise: 06-tf-messages
-import math
+import math  # noqa: F401 — for your answers
 
 import sympy as sp
 
-from quatlearn import msgs, tf
+from quatlearn import msgs, tf  # noqa: F401 — for your answers
 
 psi = sp.symbols("psi")
 w, x, y, z = sp.symbols("w x y z")

@@ -16,5 +16,13 @@ from .assign import ExerciseSet, find_set, list_sets, load_submission
 from .grade import Grader, Options
 from .report import CheckResult, SubmissionResult
 
-__all__ = ["ExerciseSet", "find_set", "list_sets", "load_submission", "Grader", "Options",
-           "CheckResult", "SubmissionResult"]
+__all__ = [
+           "CheckResult",
+           "ExerciseSet",
+           "Grader",
+           "Options",
+           "SubmissionResult",
+           "find_set",
+           "list_sets",
+           "load_submission",
+]

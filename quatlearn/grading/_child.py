@@ -81,12 +81,12 @@ def _exit_like_python(code: int) -> None:
 
     try:
         atexit._run_exitfuncs()
-    except BaseException:  # noqa: BLE001
+    except BaseException:  # noqa: BLE001, S110 — a failing hook must not stop the exit
         pass
     for stream in (sys.stdout, sys.stderr):
         try:
             stream.flush()
-        except BaseException:  # noqa: BLE001
+        except BaseException:  # noqa: BLE001, S110 — the student may have closed it
             pass
     os._exit(code)
 
@@ -176,7 +176,7 @@ def _preload(names) -> None:
     for name in names:
         try:
             importlib.import_module(name)
-        except Exception:  # noqa: BLE001 — a missing optional library is the student's error later
+        except Exception:  # noqa: BLE001, S112 — a missing library is the student's error later
             continue
 
 
@@ -252,7 +252,7 @@ class Guard:
     # meta path finder protocol
     def find_spec(self, fullname, path=None, target=None):
         if self.allowed(fullname):
-            return None
+            return
         frame = sys._getframe(1)
         while frame is not None and (
             frame.f_code.co_filename.startswith(_IMPORT_MACHINERY)
@@ -261,7 +261,7 @@ class Guard:
             frame = frame.f_back
         if frame is not None and frame.f_globals.get("__name__") == "submission":
             self.refuse(fullname, frame)
-        return None
+        return
 
 
 class Runner:
@@ -297,7 +297,7 @@ class Runner:
                 "text": (error.text or "").rstrip("\n")[:200]}})
             return 0
         try:
-            exec(code, module.__dict__)
+            exec(code, module.__dict__)  # noqa: S102 — running the submission is this process's job
         except BaseException as error:  # noqa: BLE001 — everything the student raised
             self.send({"event": "import-failed", "error": self.describe(error)})
             return 0

@@ -31,18 +31,18 @@ except ImportError:  # Windows
 
 __all__ = [
     "Limits",
-    "mode",
-    "describe",
-    "slot_uid",
-    "prctl",
-    "become_subreaper",
-    "die_with_parent",
     "apply_limits",
+    "become_subreaper",
+    "descendants",
+    "describe",
+    "die_with_parent",
     "drop_privileges",
     "isolate_network",
-    "descendants",
-    "processes_of_uid",
     "kill_pids",
+    "mode",
+    "prctl",
+    "processes_of_uid",
+    "slot_uid",
 ]
 
 PR_SET_PDEATHSIG = 1
@@ -159,7 +159,7 @@ def apply_limits(limits: Limits, *, processes: bool) -> None:
     if processes:
         wanted.append((resource.RLIMIT_NPROC, limits.processes))
     for which, value in wanted:
-        soft, hard = resource.getrlimit(which)
+        _, hard = resource.getrlimit(which)
         if hard != resource.RLIM_INFINITY:
             value = min(value, hard)
         try:

@@ -35,7 +35,7 @@ except ImportError:  # loaded by path inside the sandboxed child
     sys.modules[_spec.name] = exprtree
     _spec.loader.exec_module(exprtree)
 
-__all__ = ["WireError", "encode", "decode", "encode_arg", "decode_arg", "MAX_ITEMS"]
+__all__ = ["MAX_ITEMS", "WireError", "decode", "decode_arg", "encode", "encode_arg"]
 
 MAX_ITEMS = 1_000_000
 MAX_STR = 10_000
@@ -61,7 +61,7 @@ def encode(value, *, expect_expr: bool = False, fields_of: tuple[str, ...] = (),
     budget[0] -= 1
     if budget[0] < 0:
         raise WireError(f"answer has more than {MAX_ITEMS} items")
-    again = lambda item: encode(item, expect_expr=expect_expr, fields_of=fields_of, _budget=budget)  # noqa: E731
+    again = lambda item: encode(item, expect_expr=expect_expr, fields_of=fields_of, _budget=budget)
     if value is None:
         return {"t": "none"}
     if isinstance(value, bool):

@@ -34,21 +34,21 @@ from ..errors import GradingError, UnknownNameError
 from .run import Submission
 
 __all__ = [
-    "ExerciseSet",
     "DEFAULT_SEED",
     "SEED_ENV",
+    "STUDENT_FILES",
+    "ExerciseSet",
     "find_set",
-    "list_sets",
-    "set_of_file",
     "grading_seed",
-    "load_submission",
+    "list_sets",
     "list_submissions",
-    "notebook_source",
+    "load_submission",
     "notebook_from_source",
-    "scan_reference_use",
+    "notebook_source",
     "protect",
     "release",
-    "STUDENT_FILES",
+    "scan_reference_use",
+    "set_of_file",
 ]
 
 #: the hidden-check seed when neither ``--seed`` nor ``QUATLEARN_GRADING_SEED`` is given

@@ -20,9 +20,10 @@ its ``mistakes`` are tried so that the message can name the misconception::
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from functools import cached_property
-from typing import Any, Callable
+from typing import Any
 
 from . import _wire, exprtree
 from .equivalence import EQUIVALENT, INCONCLUSIVE, Domain, Equivalence
@@ -30,7 +31,7 @@ from .feedback import Mistake
 from .report import CheckResult
 from .run import Limits, Reply, Request, Submission
 
-__all__ = ["Case", "FunctionCheck", "ExpressionCheck", "Context", "Check"]
+__all__ = ["Case", "Check", "Context", "ExpressionCheck", "FunctionCheck"]
 
 #: failing cases shown per check
 SHOWN = 3
@@ -49,8 +50,8 @@ class Context:
     """What scoring needs besides the reply: the equivalence worker and the run's limits."""
 
     equivalence: Equivalence
-    limits: Limits = Limits()
-    submission: Submission = Submission("")
+    limits: Limits = field(default_factory=Limits)
+    submission: Submission = field(default_factory=lambda: Submission(""))
 
 
 @dataclass
@@ -169,7 +170,7 @@ class ExpressionCheck:
     answer: str
     reference: Callable[[], Any]
     points: float = 1.0
-    domain: Domain = Domain()
+    domain: Domain = field(default_factory=Domain)
     symbols: tuple[str, ...] | None = None
     returns: str = "a sympy expression"
     mistakes: tuple[Mistake, ...] = ()

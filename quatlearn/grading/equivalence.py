@@ -38,7 +38,7 @@ from dataclasses import asdict, dataclass, field
 
 from . import exprtree
 
-__all__ = ["Domain", "Verdict", "Equivalence", "structural", "shape_of", "decide"]
+__all__ = ["Domain", "Equivalence", "Verdict", "decide", "shape_of", "structural"]
 
 EQUIVALENT, NOT_EQUIVALENT, INCONCLUSIVE = "equivalent", "not equivalent", "inconclusive"
 #: numeric agreement needed for "equivalent", and the difference that proves "not equivalent"

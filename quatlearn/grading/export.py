@@ -23,7 +23,7 @@ from pathlib import Path
 from ..errors import GradingError
 from .assign import ExerciseSet
 
-__all__ = ["gradescope_bundle", "build_wheel", "SETUP_SH", "RUN_AUTOGRADER"]
+__all__ = ["RUN_AUTOGRADER", "SETUP_SH", "build_wheel", "gradescope_bundle"]
 
 SETUP_SH = """\
 #!/usr/bin/env bash
@@ -74,7 +74,7 @@ def build_wheel(out_dir: str | os.PathLike, source: str | os.PathLike | None = N
                            "pass --wheel PATH to a built quatlearn wheel")
     done = subprocess.run(
         [sys.executable, "-m", "pip", "wheel", "--no-deps", "-q", "-w", str(out_dir), str(source)],
-        capture_output=True, text=True,
+        capture_output=True, text=True, check=False,
     )
     wheels = sorted(Path(out_dir).glob("quatlearn-*.whl"))
     if done.returncode != 0 or not wheels:

@@ -23,13 +23,13 @@ import math
 import re
 
 __all__ = [
-    "TreeError",
     "FUNCTIONS",
-    "to_tree",
-    "from_tree",
+    "TreeError",
     "from_text",
-    "validate",
+    "from_tree",
     "symbol_names",
+    "to_tree",
+    "validate",
 ]
 
 #: sympy function name -> number of arguments it takes (None: any number >= 1)
@@ -143,7 +143,7 @@ def _text_node(node, count, depth) -> list:
     count[0] += 1
     if count[0] > MAX_NODES or depth > MAX_DEPTH:
         raise TreeError("formula too large")
-    recurse = lambda child: _text_node(child, count, depth + 1)  # noqa: E731
+    recurse = lambda child: _text_node(child, count, depth + 1)
     if isinstance(node, ast.Constant) and type(node.value) in (int, float):
         return to_tree(node.value)
     if isinstance(node, ast.Name):
@@ -191,10 +191,10 @@ def _text_node(node, count, depth) -> list:
 def _called_name(func) -> str:
     if isinstance(func, ast.Name):
         return _TEXT_ALIASES.get(func.id, func.id)
-    if isinstance(func, ast.Attribute) and isinstance(func.value, ast.Name):
-        if func.value.id in _TEXT_MODULES:
-            return _TEXT_ALIASES.get(func.attr, func.attr)
-    return ast.unparse(func)[:60] if hasattr(ast, "unparse") else "that"
+    if (isinstance(func, ast.Attribute) and isinstance(func.value, ast.Name)
+            and func.value.id in _TEXT_MODULES):
+        return _TEXT_ALIASES.get(func.attr, func.attr)
+    return ast.unparse(func)[:60]
 
 
 # -- trusted side: validate and rebuild -------------------------------------------------------

@@ -17,28 +17,28 @@ sympy expression, built from the derivations by the exercise set.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Callable
 
 __all__ = [
-    "Mistake",
     "MESSAGES",
-    "mistake",
-    "swapped_product",
-    "norm_not_squared",
+    "Mistake",
     "conjugate_as_inverse",
-    "unnormalised_rotation",
-    "unnormalised_matrix",
-    "full_angle",
     "degrees_in",
     "degrees_out",
-    "xyzw_out",
-    "xyzw_throughout",
-    "wxyz_out",
-    "swapped_sandwich",
-    "transposed",
+    "full_angle",
+    "mistake",
+    "norm_not_squared",
     "norm_squared",
     "rpy_wrong_order",
+    "swapped_product",
+    "swapped_sandwich",
+    "transposed",
+    "unnormalised_matrix",
+    "unnormalised_rotation",
+    "wxyz_out",
+    "xyzw_out",
+    "xyzw_throughout",
 ]
 
 #: mistake name -> the sentence a student reads
@@ -166,7 +166,7 @@ def degrees_in(reference: Callable, angles: tuple[int, ...]) -> Mistake:
     return mistake("degrees", model)
 
 
-def degrees_out(reference: Callable, pick: Callable = None) -> Mistake:
+def degrees_out(reference: Callable, pick: Callable | None = None) -> Mistake:
     """``reference`` with its angle output(s) in degrees; ``pick`` maps the output to the
     angles (default: every number)."""
 

@@ -17,11 +17,11 @@ import queue
 import threading
 import time
 import traceback
+from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from functools import cached_property
 from pathlib import Path
-from typing import Callable
 
 from . import assign, report
 from .assign import ExerciseSet
@@ -30,7 +30,7 @@ from .equivalence import Equivalence
 from .report import CheckResult, SubmissionResult
 from .run import OUTPUT_CAP, PRELOAD, Limits, Submission, run_submission
 
-__all__ = ["Options", "Grader"]
+__all__ = ["Grader", "Options"]
 
 
 @dataclass(frozen=True)
@@ -117,7 +117,7 @@ class Grader:
         submissions = assign.list_submissions(folder)
         out_dir = Path(out_dir)
         out_dir.mkdir(parents=True, exist_ok=True)
-        self.checks  # build the references once, before the threads start
+        _ = self.checks  # build the references once, before the threads start
         lock = threading.Lock()
         results: list[SubmissionResult] = []
 

@@ -19,14 +19,14 @@ import tempfile
 from dataclasses import dataclass, field
 
 __all__ = [
+    "GRADESCOPE_SCHEMA",
     "CheckResult",
     "SubmissionResult",
-    "GRADESCOPE_SCHEMA",
+    "crash_result",
     "to_gradescope",
     "validate_gradescope",
-    "write_json",
     "write_gradebook",
-    "crash_result",
+    "write_json",
 ]
 
 _VISIBILITY = ["hidden", "after_due_date", "after_published", "visible"]

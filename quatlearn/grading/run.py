@@ -30,7 +30,7 @@ from dataclasses import dataclass, field
 from . import _sandbox, _wire
 from ._sandbox import Limits
 
-__all__ = ["Limits", "Request", "CaseResult", "Reply", "RunOutcome", "Submission", "run_submission"]
+__all__ = ["CaseResult", "Limits", "Reply", "Request", "RunOutcome", "Submission", "run_submission"]
 
 CHILD = os.path.join(os.path.dirname(os.path.abspath(__file__)), "_child.py")
 #: bytes of printed output kept per submission (the rest is counted, not stored)
@@ -133,7 +133,7 @@ def run_submission(
     submission: Submission,
     requests: list[Request],
     *,
-    limits: Limits = Limits(),
+    limits: Limits | None = None,
     allow: tuple[str, ...] = (),
     forbid: tuple[str, ...] = (),
     preload: tuple[str, ...] = PRELOAD,
@@ -141,6 +141,7 @@ def run_submission(
 ) -> RunOutcome:
     """Run ``submission`` in the sandbox and return the decoded replies to ``requests``."""
     started = time.monotonic()
+    limits = limits or Limits()
     uid = _sandbox.slot_uid(slot) if _sandbox.mode() == "full" else None
     outcome = RunOutcome(replies=[Reply() for _ in requests], sandbox=_sandbox.describe(limits, uid))
     private = tempfile.mkdtemp(prefix="quatlearn-grader-")

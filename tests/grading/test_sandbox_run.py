@@ -36,7 +36,8 @@ def allocate():
 '''
 
 
-def _run(*requests, limits=Limits(timeout=1)):
+def _run(*requests, limits=None):
+    limits = limits or Limits(timeout=1)
     return run_submission(Submission.from_source(PROBE), list(requests), limits=limits)
 
 
