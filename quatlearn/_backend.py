@@ -7,8 +7,9 @@ the generated source when that is writable, else in numba's user cache directory
 where neither is writable the kernel is compiled without a cache instead of failing.
 
 Batches of at least :data:`PARALLEL_THRESHOLD` rows use the ``prange`` kernels; smaller
-ones the serial kernels, whose call overhead is lower. Kernels are compiled with
-``fastmath={"contract"}`` only (see :data:`FASTMATH`).
+ones the serial kernels, whose call overhead is lower. Kernels keep strict IEEE arithmetic
+(no fast-math, no fused multiply-add), so every target rounds the same way: the batched
+product of two unit-basis quaternions is exact, as it is in Python and C.
 """
 
 from __future__ import annotations
@@ -20,9 +21,6 @@ from types import ModuleType
 #: rows from which the parallel kernels pay for their thread start-up (measured in benchmarks/)
 PARALLEL_THRESHOLD = 20_000
 ENVIRONMENT_VARIABLE = "QUATLEARN_BACKEND"
-#: LLVM may fuse a*b + c into one FMA (fewer roundings, vectorises); NaN, inf and signed
-#: zeros keep their IEEE meaning, so no other fast-math flag is allowed
-FASTMATH = {"contract"}
 BACKENDS = ("numba", "numpy")
 
 
@@ -60,8 +58,7 @@ def numba_kernel(function: str, parallel: bool):
     from ._generated import batched_numba
 
     source = getattr(batched_numba, f"{function}_{'parallel' if parallel else 'serial'}")
-    options = {"parallel": parallel, "fastmath": FASTMATH}
     try:
-        return numba.njit(cache=True, **options)(source)
+        return numba.njit(cache=True, parallel=parallel)(source)
     except RuntimeError:  # numba found no writable cache directory
-        return numba.njit(cache=False, **options)(source)
+        return numba.njit(cache=False, parallel=parallel)(source)

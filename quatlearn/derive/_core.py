@@ -70,7 +70,13 @@ class Derivation:
     #: the formula as the slide prints it, transcribed in ``slides.py`` (None beyond the slides)
     slide_formula: Any = None
     #: how to compare ``result`` with ``slide_formula``: returns a list of mismatch descriptions
-    comparer: Callable[[Any, Any], list[str]] | None = None
+    comparer: Callable[[Any, Any], list[str]] | None = field(default=None, repr=False)
+
+    def __repr__(self) -> str:
+        return (
+            f"Derivation({self.name!r}, slides={self.slides}, {len(self.steps)} steps, "
+            f"results={sorted(self.results)}, errata={len(self.errata)})"
+        )
 
     # -- building -------------------------------------------------------------------------
 
