@@ -144,7 +144,8 @@ def _numerically_equal(old_text: str, new_text: str, target: str) -> bool:
     for k in kernels(target):
         points = random_points(k, 16, rng)
         try:
-            a, b = call(target, old, k, points), call(target, new, k, points)
+            with np.errstate(invalid="ignore", divide="ignore"):  # random points leave domains
+                a, b = call(target, old, k, points), call(target, new, k, points)
         except KeyError:
             return False
         if not np.allclose(a, b, rtol=1e-12, atol=1e-12, equal_nan=True):
