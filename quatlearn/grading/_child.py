@@ -50,29 +50,39 @@ def _load(name: str):
 
 
 def main(argv: list[str]) -> int:
-    config_path, status_fd, reply_fd = argv[1], int(argv[2]), int(argv[3])
+    config_path = argv[1]
     with open(config_path, encoding="utf-8") as handle:
         config = json.load(handle)
     sandbox = _load("_sandbox")
     wire = _load("_wire")
+    if argv[2] == "-":  # no fork (Windows): this process is the worker, replying on stdout
+        reply = os.fdopen(os.dup(1), "w", buffering=1, encoding="utf-8")
+        os.dup2(2, 1)
+        _exit_like_python(_run_worker(config, reply, sandbox, wire))
+    status_fd, reply_fd = int(argv[2]), int(argv[3])
     sandbox.die_with_parent()
     subreaper = sandbox.become_subreaper()
     pid = os.fork()
     if pid == 0:
         os.close(status_fd)
-        code = 70  # the grader reports this exit code as its own internal error
-        try:
-            code = _worker(config, os.fdopen(reply_fd, "w", buffering=1, encoding="utf-8"), sandbox, wire)
-        except BaseException:  # noqa: BLE001 — our bug, or the student broke the runner
-            traceback.print_exc()
-        finally:
-            _exit_like_python(code)
+        reply = os.fdopen(reply_fd, "w", buffering=1, encoding="utf-8")
+        _exit_like_python(_run_worker(config, reply, sandbox, wire))
     os.close(reply_fd)
     status = _supervise(pid, config, sandbox)
     status["subreaper"] = subreaper
     with os.fdopen(status_fd, "w", encoding="utf-8") as out:
         out.write(json.dumps(status) + "\n")
     return 0
+
+
+def _run_worker(config: dict, reply, sandbox, wire) -> int:
+    """The worker's exit code; 70 (reported by the grader as its own internal error) if the
+    runner itself broke."""
+    try:
+        return _worker(config, reply, sandbox, wire)
+    except BaseException:  # noqa: BLE001 — our bug, or the student broke the runner
+        traceback.print_exc()
+        return 70
 
 
 def _exit_like_python(code: int) -> None:
@@ -181,7 +191,8 @@ def _preload(names) -> None:
 
 
 def _worker(config: dict, reply, sandbox, wire) -> int:
-    os.setpgid(0, 0)
+    if hasattr(os, "setpgid"):
+        os.setpgid(0, 0)
     sandbox.die_with_parent()
     limits = sandbox.Limits(**config["limits"])
     uid = config.get("uid")

@@ -136,7 +136,7 @@ def become_subreaper() -> bool:
 
 def die_with_parent() -> bool:
     """Receive SIGKILL when the parent process exits (Linux)."""
-    return prctl(PR_SET_PDEATHSIG, signal.SIGKILL)
+    return _c() is not None and prctl(PR_SET_PDEATHSIG, signal.SIGKILL)
 
 
 def isolate_network() -> bool:
@@ -233,7 +233,7 @@ def kill_pids(pids: list[int]) -> int:
     killed = 0
     for pid in pids:
         try:
-            os.kill(pid, signal.SIGKILL)
+            os.kill(pid, getattr(signal, "SIGKILL", signal.SIGTERM))
             killed += 1
         except (ProcessLookupError, PermissionError):
             continue

@@ -28,12 +28,11 @@ from __future__ import annotations
 
 import json
 import os
-import selectors
+import queue
 import signal
 import subprocess
 import sys
 import threading
-import time
 from dataclasses import asdict, dataclass, field
 
 from . import exprtree
@@ -144,6 +143,9 @@ class _deadline:
         self.seconds = seconds
 
     def __enter__(self):
+        if not hasattr(signal, "setitimer"):  # Windows: only the parent's hard limit applies
+            return
+
         def expire(signum, frame):
             raise TimeLimit
 
@@ -151,8 +153,9 @@ class _deadline:
         signal.setitimer(signal.ITIMER_REAL, max(self.seconds, 0.01))
 
     def __exit__(self, *exc):
-        signal.setitimer(signal.ITIMER_REAL, 0)
-        signal.signal(signal.SIGALRM, self.previous)
+        if hasattr(signal, "setitimer"):
+            signal.setitimer(signal.ITIMER_REAL, 0)
+            signal.signal(signal.SIGALRM, self.previous)
         return False
 
 
@@ -403,16 +406,18 @@ class Equivalence:
             try:
                 process.stdin.write(json.dumps(request) + "\n")
                 process.stdin.flush()
-                line = _read_line(process.stdout, time.monotonic() + limit + (STARTUP if fresh else 0))
+                line = self._lines.get(timeout=limit + (STARTUP if fresh else 0))
+                ended = line is None  # the worker's stdout closed: it died
+            except queue.Empty:
+                line, ended = None, False
             except OSError:
-                line = None
+                line, ended = None, True
             if line is not None:
                 reply = json.loads(line)
                 if reply.get("id") == request["id"]:
                     return Verdict(**reply["verdict"])
-            died = process.poll() is not None
             self.close()
-            if not (died and attempt == 0):
+            if not (ended and attempt == 0):
                 break  # a timeout; a worker that died (e.g. killed from outside) gets one retry
         return Verdict(INCONCLUSIVE, "timeout",
                        f"deciding took longer than {limit:g} s; the worker was restarted")
@@ -424,19 +429,19 @@ class Equivalence:
             [sys.executable, "-m", "quatlearn.grading.equivalence", "--serve",
              "--memory", str(self.memory_mb)],
             stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL,
-            text=True, bufsize=1, start_new_session=True,
+            text=True, bufsize=1, start_new_session=os.name == "posix",
             env={**os.environ, "OPENBLAS_NUM_THREADS": "1", "OMP_NUM_THREADS": "1"},
         )
+        self._lines = queue.Queue()
+        threading.Thread(target=_read_lines, args=(self._process.stdout, self._lines),
+                         daemon=True).start()
         return self._process, True
 
     def close(self) -> None:
         """Stop the worker (a new one starts on the next ``decide``)."""
         process, self._process = self._process, None
         if process is not None and process.poll() is None:
-            try:
-                os.killpg(process.pid, signal.SIGKILL)
-            except OSError:
-                process.kill()
+            process.kill()
             process.wait()
         if process is not None:
             for stream in (process.stdin, process.stdout):
@@ -452,19 +457,14 @@ class Equivalence:
         self.close()
 
 
-def _read_line(stream, deadline: float) -> str | None:
-    """One line from ``stream`` before ``deadline``, or None (timeout or end of stream)."""
-    selector = selectors.DefaultSelector()
-    selector.register(stream, selectors.EVENT_READ)
+def _read_lines(stream, lines: queue.Queue) -> None:
+    """Move the worker's stdout into ``lines``, one verdict line at a time; None at the end."""
     try:
-        while True:
-            wait = deadline - time.monotonic()
-            if wait <= 0 or not selector.select(timeout=wait):
-                return None
-            line = stream.readline()
-            return line or None
-    finally:
-        selector.close()
+        for line in stream:
+            lines.put(line)
+    except (OSError, ValueError):
+        pass
+    lines.put(None)
 
 
 if __name__ == "__main__":

@@ -18,12 +18,13 @@ from __future__ import annotations
 
 import json
 import os
-import selectors
+import queue
 import shutil
 import signal
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 from dataclasses import dataclass, field
 
@@ -41,6 +42,8 @@ REPLY_CAP = 64 * 1024 * 1024
 PRELOAD = ("numpy", "numpy.linalg", "numpy.random", "sympy")
 #: seconds the supervisor gets to clean up after the grader's stop signal
 GRACE = 2.0
+#: a supervisor that forks the worker (POSIX); elsewhere the child is the worker itself
+FORK = os.name == "posix" and hasattr(os, "fork")
 
 _THREAD_ENV = {name: "1" for name in (
     "OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS", "NUMEXPR_NUM_THREADS",
@@ -244,89 +247,121 @@ class _Step:
 
 
 class _Child:
-    """One supervisor + worker; reads replies with a per-request deadline."""
+    """One supervisor + worker; reads replies with a per-request deadline.
+
+    Each pipe is read by its own thread into one queue (portable: Windows cannot select()
+    on pipes). On POSIX the child gets separate status and reply pipes (``pass_fds``);
+    where there is no fork, the worker runs in the child process itself and replies on
+    its stdout, its own output going to stderr.
+    """
 
     def __init__(self, config_path: str, scratch: str, output: _Output, timeout: float):
         self.config_path, self.scratch, self.output, self.timeout = config_path, scratch, output, timeout
 
-    def run(self) -> _Step:
+    def _spawn(self) -> tuple[subprocess.Popen, dict[str, int]]:
+        env = {**_child_env(self.scratch), "PATH": os.environ.get("PATH", "/usr/bin:/bin")}
+        if not FORK:
+            reply_r, reply_w = os.pipe()
+            out_r, out_w = os.pipe()
+            try:
+                process = subprocess.Popen(
+                    [sys.executable, "-I", CHILD, self.config_path, "-", "-"],
+                    stdin=subprocess.DEVNULL, stdout=reply_w, stderr=out_w, cwd=self.scratch,
+                    env=env, creationflags=getattr(subprocess, "CREATE_NEW_PROCESS_GROUP", 0),
+                )
+            except BaseException:
+                os.close(reply_r)
+                os.close(out_r)
+                raise
+            finally:
+                os.close(reply_w)
+                os.close(out_w)
+            return process, {"reply": reply_r, "output": out_r}
         status_r, status_w = os.pipe()
         reply_r, reply_w = os.pipe()
         out_r, out_w = os.pipe()
-        kwargs = {"start_new_session": True} if os.name == "posix" else {
-            "creationflags": getattr(subprocess, "CREATE_NEW_PROCESS_GROUP", 0)}
         try:
             process = subprocess.Popen(
                 [sys.executable, "-I", CHILD, self.config_path, str(status_w), str(reply_w)],
                 stdin=subprocess.DEVNULL, stdout=out_w, stderr=out_w, cwd=self.scratch,
-                pass_fds=(status_w, reply_w), close_fds=True,
-                env={**_child_env(self.scratch), "PATH": os.environ.get("PATH", "/usr/bin:/bin")},
-                **kwargs,
+                pass_fds=(status_w, reply_w), close_fds=True, env=env, start_new_session=True,
             )
+        except BaseException:
+            for fd in (status_r, reply_r, out_r):
+                os.close(fd)
+            raise
         finally:
             for fd in (status_w, reply_w, out_w):
                 os.close(fd)
-        messages, buffers = [], {reply_r: bytearray(), status_r: bytearray()}
-        received, bad_lines, overflow = 0, 0, False
+        return process, {"status": status_r, "reply": reply_r, "output": out_r}
+
+    def run(self) -> _Step:
+        process, channels = self._spawn()
+        events: queue.Queue = queue.Queue()
+        for name, fd in channels.items():
+            threading.Thread(target=_pump, args=(fd, name, events), daemon=True).start()
+        open_channels = set(channels)
+        buffers = {"reply": bytearray(), "status": bytearray()}
+        messages, received, bad_lines, overflow = [], 0, 0, False
         progress, timed_out_at = -1, None  # request in progress; -1 while importing
         deadline = time.monotonic() + self.timeout + _startup_allowance()
-        selector = selectors.DefaultSelector()
-        for fd in (status_r, reply_r, out_r):
-            os.set_blocking(fd, False)
-            selector.register(fd, selectors.EVENT_READ)
-        open_fds = {status_r, reply_r, out_r}
         try:
-            while open_fds - {out_r} and timed_out_at is None:
+            while open_channels - {"output"} and timed_out_at is None:
                 wait = deadline - time.monotonic()
                 if wait <= 0:
                     timed_out_at = progress
-                    self._stop(process)
                     break
-                for key, _ in selector.select(timeout=min(wait, 0.5)):
-                    fd = key.fd
-                    try:
-                        chunk = os.read(fd, 1 << 16)
-                    except BlockingIOError:
-                        continue
-                    if not chunk:
-                        selector.unregister(fd)
-                        open_fds.discard(fd)
-                        continue
-                    if fd == out_r:
-                        self.output.add(chunk)
-                        continue
-                    if fd == reply_r:
-                        received += len(chunk)
-                        if received > REPLY_CAP:
-                            overflow, timed_out_at = True, progress
-                            self._stop(process)
-                            break
-                    buffers[fd] += chunk
-                    if fd == reply_r:
-                        for line in _lines(buffers[fd]):
-                            message = _parse(line)
-                            if message is None:
-                                bad_lines += 1
-                                continue
-                            messages.append(message)
-                            event, index = message.get("event"), message.get("i")
-                            if (event == "ready" and progress == -1) or (
-                                event == "done" and index == progress
-                            ):
-                                progress += 1
-                                deadline = time.monotonic() + self.timeout
-            self._drain(selector, open_fds, out_r)
-        finally:
-            selector.close()
-            self._finish(process)
-            buffers[status_r] += _read_rest(status_r)
-            for fd in (status_r, reply_r, out_r):
                 try:
-                    os.close(fd)
-                except OSError:
-                    pass
-        status = _parse(bytes(buffers[status_r]).strip()) or {}
+                    name, chunk = events.get(timeout=min(wait, 0.5))
+                except queue.Empty:
+                    continue
+                if not chunk:
+                    open_channels.discard(name)
+                    continue
+                if name == "output":
+                    self.output.add(chunk)
+                    continue
+                buffers[name] += chunk
+                if name != "reply":
+                    continue
+                received += len(chunk)
+                if received > REPLY_CAP:
+                    overflow, timed_out_at = True, progress
+                    break
+                for line in _lines(buffers["reply"]):
+                    message = _parse(line)
+                    if message is None:
+                        bad_lines += 1
+                        continue
+                    messages.append(message)
+                    event, index = message.get("event"), message.get("i")
+                    if (event == "ready" and progress == -1) or (event == "done" and index == progress):
+                        progress += 1
+                        deadline = time.monotonic() + self.timeout
+        finally:
+            if timed_out_at is not None:
+                self._stop(process)
+            self._finish(process)
+        self._collect(events, buffers, open_channels)
+        status = _parse(bytes(buffers["status"]).strip()) or _status_of(process)
         return _Step(messages, status, timed_out_at, progress, bad_lines, overflow)
+
+    def _collect(self, events: queue.Queue, buffers: dict, open_channels: set) -> None:
+        """Take what the pumps still deliver, for at most half a second after the child is
+        gone (a pipe held open by a leftover process must not hold up grading)."""
+        end = time.monotonic() + 0.5
+        while open_channels or not events.empty():
+            try:
+                name, chunk = events.get(timeout=max(0.0, end - time.monotonic()))
+            except queue.Empty:
+                return
+            if not chunk:
+                open_channels.discard(name)
+                continue
+            if name == "output":
+                self.output.add(chunk)
+            else:
+                buffers[name] += chunk
 
     def _stop(self, process: subprocess.Popen) -> None:
         """Wall-clock kill: ask the supervisor to kill its tree, then kill the whole group."""
@@ -337,21 +372,6 @@ class _Child:
             pass
         _kill_group(process)
 
-    def _drain(self, selector, open_fds, out_r) -> None:
-        """Read what is left of the output pipe for a moment after the child is done."""
-        end = time.monotonic() + 0.5
-        while out_r in open_fds and time.monotonic() < end:
-            ready = selector.select(timeout=0.05)
-            if not ready:
-                continue
-            try:
-                chunk = os.read(out_r, 1 << 16)
-            except BlockingIOError:
-                continue
-            if not chunk:
-                open_fds.discard(out_r)
-            self.output.add(chunk)
-
     @staticmethod
     def _finish(process: subprocess.Popen) -> None:
         try:
@@ -361,20 +381,34 @@ class _Child:
             process.wait()
 
 
-def _read_rest(fd: int) -> bytes:
-    data = bytearray()
-    while True:
+def _pump(fd: int, name: str, events: queue.Queue) -> None:
+    """Copy a pipe into the queue until end of file (an empty chunk), then close it."""
+    try:
+        while True:
+            try:
+                chunk = os.read(fd, 1 << 16)
+            except OSError:
+                chunk = b""
+            events.put((name, chunk))
+            if not chunk:
+                return
+    finally:
         try:
-            chunk = os.read(fd, 1 << 16)
-        except (BlockingIOError, OSError):
-            return bytes(data)
-        if not chunk:
-            return bytes(data)
-        data += chunk
+            os.close(fd)
+        except OSError:
+            pass
+
+
+def _status_of(process: subprocess.Popen) -> dict:
+    """Where no supervisor reports, the child's own exit status (negative: a signal)."""
+    code = process.returncode
+    if code is None:
+        return {}
+    return {"code": None, "signal": -code} if code < 0 else {"code": code, "signal": None}
 
 
 def _kill_group(process: subprocess.Popen) -> None:
-    if os.name == "posix":
+    if FORK:  # the child leads its own session (start_new_session)
         try:
             os.killpg(process.pid, signal.SIGKILL)
         except OSError:

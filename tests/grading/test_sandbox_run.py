@@ -92,3 +92,13 @@ for fd in range(3, 64):
     outcome = run_submission(Submission.from_source(source), [Request("env", cases=[["LANG"]])],
                              limits=Limits(timeout=1))
     assert _value(outcome) == "C.UTF-8"
+
+
+def test_without_fork_the_child_is_the_worker_and_still_times_out(monkeypatch):
+    from quatlearn.grading import run
+
+    monkeypatch.setattr(run, "FORK", False)
+    monkeypatch.setattr(_sandbox, "mode", lambda: "timeout-only")
+    outcome = _run(Request("spin", cases=[[]]), Request("values", cases=[[]]))
+    assert outcome.replies[0].failure == "timed out after 1 s"
+    assert outcome.replies[1].results[0].value[0] == 1.5
