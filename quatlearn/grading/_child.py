@@ -1,7 +1,8 @@
 """The sandboxed child program: a trusted supervisor, and the worker that runs student code.
 
-The grader starts this file as a script, ``python -I _child.py CONFIG STATUS_FD REPLY_FD``;
-it is never imported, and it never imports the quatlearn package (only its sibling modules
+The grader starts this file as a script, ``python -I _child.py CONFIG STATUS_FD REPLY_FD``
+(or as a zygote that forks a supervisor per run, ``_child.py --zygote SOCKET PRELOAD``, see
+``_spawn``); it is never imported, and it never imports the quatlearn package (only its sibling modules
 ``_sandbox``, ``_wire`` and ``exprtree``, loaded by path), so that quatlearn's reference code
 is not sitting in the student's ``sys.modules``.
 
@@ -50,16 +51,25 @@ def _load(name: str):
 
 
 def main(argv: list[str]) -> int:
-    config_path = argv[1]
-    with open(config_path, encoding="utf-8") as handle:
-        config = json.load(handle)
     sandbox = _load("_sandbox")
     wire = _load("_wire")
+    if argv[1] == "--zygote":
+        return _zygote(int(argv[2]), json.loads(argv[3]), sandbox, wire)
+    config = _config(argv[1])
     if argv[2] == "-":  # no fork (Windows): this process is the worker, replying on stdout
         reply = os.fdopen(os.dup(1), "w", buffering=1, encoding="utf-8")
         os.dup2(2, 1)
         _exit_like_python(_run_worker(config, reply, sandbox, wire))
-    status_fd, reply_fd = int(argv[2]), int(argv[3])
+    return _supervise_run(config, int(argv[2]), int(argv[3]), sandbox, wire)
+
+
+def _config(path: str) -> dict:
+    with open(path, encoding="utf-8") as handle:
+        return json.load(handle)
+
+
+def _supervise_run(config: dict, status_fd: int, reply_fd: int, sandbox, wire) -> int:
+    """Fork the worker, wait for it, kill what it left behind, report on ``status_fd``."""
     sandbox.die_with_parent()
     subreaper = sandbox.become_subreaper()
     pid = os.fork()
@@ -73,6 +83,50 @@ def main(argv: list[str]) -> int:
     with os.fdopen(status_fd, "w", encoding="utf-8") as out:
         out.write(json.dumps(status) + "\n")
     return 0
+
+
+def _zygote(socket_fd: int, preload: list[str], sandbox, wire) -> int:
+    """Import the libraries once, then fork one supervisor per request on the socket.
+
+    Requests are datagrams: ``{"config": PATH}`` with the status, reply and output pipes
+    attached (SCM_RIGHTS), answered with ``{"pid": N}``; ``{"release": N}`` reaps a
+    finished supervisor. The zygote exits when the grader closes the socket.
+    """
+    import socket
+
+    channel = socket.socket(fileno=socket_fd)
+    _preload(STDLIB + tuple(preload))
+    channel.send(b'{"ready": true}')
+    while True:
+        try:
+            data, fds, _, _ = socket.recv_fds(channel, 1 << 12, 3)
+        except OSError:
+            return 0
+        if not data:
+            return 0
+        request = json.loads(data)
+        if "release" in request:
+            try:
+                os.waitpid(int(request["release"]), 0)
+            except ChildProcessError:
+                pass
+            continue
+        pid = os.fork()
+        if pid == 0:
+            channel.close()
+            os.setsid()
+            status_fd, reply_fd, out_fd = fds
+            os.dup2(out_fd, 1)
+            os.dup2(out_fd, 2)
+            os.close(out_fd)
+            code = 70
+            try:
+                code = _supervise_run(_config(request["config"]), status_fd, reply_fd, sandbox, wire)
+            finally:
+                os._exit(code)
+        for fd in fds:
+            os.close(fd)
+        channel.send(json.dumps({"pid": pid}).encode())
 
 
 def _run_worker(config: dict, reply, sandbox, wire) -> int:

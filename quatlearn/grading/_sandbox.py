@@ -21,13 +21,17 @@ import ctypes
 import ctypes.util
 import os
 import signal
+import stat
 import sys
+import tempfile
+import threading
 from dataclasses import dataclass
 
 try:
+    import fcntl
     import resource
 except ImportError:  # Windows
-    resource = None
+    fcntl = resource = None
 
 __all__ = [
     "Limits",
@@ -50,7 +54,7 @@ PR_SET_CHILD_SUBREAPER = 36
 PR_SET_NO_NEW_PRIVS = 38
 CLONE_NEWNET = 0x40000000
 
-#: first uid of the grader's job slots (slot n runs as BASE_UID + n); override with
+#: first uid the grader's job slots lease (see ``slot_uid``); override with
 #: ``QUATLEARN_SANDBOX_UID``. Below 65534 so that it is mapped in the usual container userns.
 BASE_UID = 64100
 
@@ -116,9 +120,49 @@ def describe(limits: Limits, uid: int | None = None) -> str:
     )
 
 
+#: how many uids, from BASE_UID on, the graders of one machine may lease
+UID_RANGE = 512
+_leases: dict[int, tuple[int, int]] = {}  # slot -> (uid, fd of its flock'ed lock file)
+_leases_lock = threading.Lock()
+
+
 def slot_uid(slot: int) -> int:
-    """The dedicated uid of job slot ``slot`` (only used when running as root)."""
-    return int(os.environ.get("QUATLEARN_SANDBOX_UID", BASE_UID)) + slot
+    """The dedicated uid of job slot ``slot`` of this grader process (only used as root).
+
+    The uid is leased with an ``flock`` on ``<tmp>/quatlearn-sandbox-uids/<uid>`` (a
+    root-only folder), held until this process exits, so that graders running at the same
+    time on one machine (two courses, parallel CI jobs) never share a uid — and so never
+    kill each other's children. Processes left running under a newly leased uid (by a
+    grader that crashed) are killed first.
+    """
+    with _leases_lock:
+        if slot in _leases:
+            return _leases[slot][0]
+        taken = {uid for uid, _ in _leases.values()}
+        base = int(os.environ.get("QUATLEARN_SANDBOX_UID", BASE_UID))
+        folder = _lock_folder()
+        for uid in range(base, base + UID_RANGE):
+            if uid in taken:
+                continue
+            fd = os.open(os.path.join(folder, str(uid)), os.O_RDWR | os.O_CREAT, 0o600)
+            try:
+                fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+            except OSError:
+                os.close(fd)
+                continue
+            kill_pids(processes_of_uid(uid))
+            _leases[slot] = (uid, fd)
+            return uid
+    raise RuntimeError(f"no free sandbox uid in {base}…{base + UID_RANGE - 1}")
+
+
+def _lock_folder() -> str:
+    folder = os.path.join(tempfile.gettempdir(), f"quatlearn-sandbox-uids-{os.geteuid()}")
+    os.makedirs(folder, mode=0o700, exist_ok=True)
+    info = os.lstat(folder)
+    if not stat.S_ISDIR(info.st_mode) or info.st_uid != os.geteuid() or info.st_mode & 0o077:
+        raise RuntimeError(f"{folder} must be a folder of user {os.geteuid()} with mode 0700")
+    return folder
 
 
 def prctl(option: int, arg: int) -> bool:

@@ -6,7 +6,8 @@
 
 The checks and their reference answers are built once, in this (trusted) process. Each
 submission runs in the sandbox (``run.py``); its answers come back as data and are scored
-here. Each job slot has its own sandbox uid and its own equivalence worker, so a bad
+here. Each job slot has its own sandbox uid, its own zygote (a warm process that forks
+each submission's child, see ``_spawn``) and its own equivalence worker, so a bad
 submission only ever costs its own time limits.
 """
 
@@ -14,6 +15,7 @@ from __future__ import annotations
 
 import os
 import queue
+import tempfile
 import threading
 import time
 import traceback
@@ -24,11 +26,12 @@ from functools import cached_property
 from pathlib import Path
 
 from . import assign, report
+from ._spawn import FORK, Zygote
 from .assign import ExerciseSet
 from .check import Context
 from .equivalence import Equivalence
 from .report import CheckResult, SubmissionResult
-from .run import OUTPUT_CAP, PRELOAD, Limits, Submission, run_submission
+from .run import OUTPUT_CAP, PRELOAD, Limits, Submission, child_env, run_submission
 
 __all__ = ["Grader", "Options"]
 
@@ -52,6 +55,9 @@ class Grader:
                              timeout=options.timeout or exercise_set.timeout)
         self._workers = [Equivalence(memory_mb=options.memory_mb, seed=options.seed)
                          for _ in range(self.jobs)]
+        self.preload = PRELOAD + exercise_set.allow
+        self._zygotes = [Zygote(self.preload, child_env(tempfile.gettempdir())) if FORK else None
+                         for _ in range(self.jobs)]
         self._slots: queue.Queue[int] = queue.Queue()
         for slot in range(self.jobs):
             self._slots.put(slot)
@@ -70,6 +76,9 @@ class Grader:
     def close(self) -> None:
         for worker in self._workers:
             worker.close()
+        for zygote in self._zygotes:
+            if zygote is not None:
+                zygote.close()
 
     # -- one submission -------------------------------------------------------------------
 
@@ -94,8 +103,8 @@ class Grader:
             return result
         outcome = run_submission(
             submission, [check.request() for check in checks], limits=self.limits,
-            allow=self.set.allow, forbid=self.set.forbid, preload=PRELOAD + self.set.allow,
-            slot=slot,
+            allow=self.set.allow, forbid=self.set.forbid, preload=self.preload, slot=slot,
+            zygote=self._zygotes[slot],
         )
         context = Context(self._workers[slot], self.limits, submission)
         result.checks = [check.score(reply, context) for check, reply in zip(checks, outcome.replies)]

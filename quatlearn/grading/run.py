@@ -21,29 +21,24 @@ import os
 import queue
 import shutil
 import signal
-import subprocess
-import sys
 import tempfile
 import threading
 import time
 from dataclasses import dataclass, field
 
-from . import _sandbox, _wire
+from . import _sandbox, _spawn, _wire
 from ._sandbox import Limits
+from ._spawn import GRACE
 
-__all__ = ["CaseResult", "Limits", "Reply", "Request", "RunOutcome", "Submission", "run_submission"]
+__all__ = ["CaseResult", "Limits", "Reply", "Request", "RunOutcome", "Submission", "child_env",
+           "run_submission"]
 
-CHILD = os.path.join(os.path.dirname(os.path.abspath(__file__)), "_child.py")
 #: bytes of printed output kept per submission (the rest is counted, not stored)
 OUTPUT_CAP = 64 * 1024
 #: bytes of reply data accepted per child before the grader stops reading it
 REPLY_CAP = 64 * 1024 * 1024
 #: libraries imported in the child before privileges drop (and before the import deadline)
 PRELOAD = ("numpy", "numpy.linalg", "numpy.random", "sympy")
-#: seconds the supervisor gets to clean up after the grader's stop signal
-GRACE = 2.0
-#: a supervisor that forks the worker (POSIX); elsewhere the child is the worker itself
-FORK = os.name == "posix" and hasattr(os, "fork")
 
 _THREAD_ENV = {name: "1" for name in (
     "OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS", "NUMEXPR_NUM_THREADS",
@@ -141,8 +136,13 @@ def run_submission(
     forbid: tuple[str, ...] = (),
     preload: tuple[str, ...] = PRELOAD,
     slot: int = 0,
+    zygote: _spawn.Zygote | None = None,
 ) -> RunOutcome:
-    """Run ``submission`` in the sandbox and return the decoded replies to ``requests``."""
+    """Run ``submission`` in the sandbox and return the decoded replies to ``requests``.
+
+    ``zygote`` (see ``_spawn``) forks the child from a warm process instead of starting a
+    new interpreter; its preload list should then include ``preload``.
+    """
     started = time.monotonic()
     limits = limits or Limits()
     uid = _sandbox.slot_uid(slot) if _sandbox.mode() == "full" else None
@@ -158,13 +158,13 @@ def run_submission(
                 "path": path, "scratch": scratch, "uid": uid, "allow": list(allow),
                 "forbid": list(forbid), "preload": list(preload),
                 "limits": {**limits.__dict__, "cpu_seconds": _cpu_budget(limits, len(requests) - first)},
-                "env": _child_env(scratch), "apply_limits": _sandbox.mode() != "timeout-only",
+                "env": child_env(scratch), "apply_limits": _sandbox.mode() != "timeout-only",
                 "requests": [r.to_json() for r in requests[first:]],
             }
             config_path = os.path.join(private, "config.json")
             with open(config_path, "w", encoding="utf-8") as handle:
                 json.dump(config, handle)
-            step = _Child(config_path, scratch, collected, limits.timeout).run()
+            step = _Child(config_path, scratch, collected, limits.timeout, zygote).run()
             outcome.children += 1
             outcome.descendants_killed += step.status.get("descendants_killed", 0)
             next_first = _absorb(step, first, outcome, requests, limits, submission)
@@ -185,7 +185,7 @@ def _cpu_budget(limits: Limits, requests: int) -> int:
     return int(limits.timeout * (requests + 1)) + 5
 
 
-def _child_env(scratch: str) -> dict:
+def child_env(scratch: str) -> dict:
     return {
         "PATH": "/usr/local/bin:/usr/bin:/bin", "HOME": scratch, "TMPDIR": scratch,
         "LANG": "C.UTF-8", "LC_ALL": "C.UTF-8", "USER": "student", "LOGNAME": "student",
@@ -250,53 +250,17 @@ class _Child:
     """One supervisor + worker; reads replies with a per-request deadline.
 
     Each pipe is read by its own thread into one queue (portable: Windows cannot select()
-    on pipes). On POSIX the child gets separate status and reply pipes (``pass_fds``);
-    where there is no fork, the worker runs in the child process itself and replies on
-    its stdout, its own output going to stderr.
+    on pipes); see ``_spawn`` for how the child is started.
     """
 
-    def __init__(self, config_path: str, scratch: str, output: _Output, timeout: float):
+    def __init__(self, config_path: str, scratch: str, output: _Output, timeout: float,
+                 zygote: _spawn.Zygote | None):
         self.config_path, self.scratch, self.output, self.timeout = config_path, scratch, output, timeout
-
-    def _spawn(self) -> tuple[subprocess.Popen, dict[str, int]]:
-        env = {**_child_env(self.scratch), "PATH": os.environ.get("PATH", "/usr/bin:/bin")}
-        if not FORK:
-            reply_r, reply_w = os.pipe()
-            out_r, out_w = os.pipe()
-            try:
-                process = subprocess.Popen(
-                    [sys.executable, "-I", CHILD, self.config_path, "-", "-"],
-                    stdin=subprocess.DEVNULL, stdout=reply_w, stderr=out_w, cwd=self.scratch,
-                    env=env, creationflags=getattr(subprocess, "CREATE_NEW_PROCESS_GROUP", 0),
-                )
-            except BaseException:
-                os.close(reply_r)
-                os.close(out_r)
-                raise
-            finally:
-                os.close(reply_w)
-                os.close(out_w)
-            return process, {"reply": reply_r, "output": out_r}
-        status_r, status_w = os.pipe()
-        reply_r, reply_w = os.pipe()
-        out_r, out_w = os.pipe()
-        try:
-            process = subprocess.Popen(
-                [sys.executable, "-I", CHILD, self.config_path, str(status_w), str(reply_w)],
-                stdin=subprocess.DEVNULL, stdout=out_w, stderr=out_w, cwd=self.scratch,
-                pass_fds=(status_w, reply_w), close_fds=True, env=env, start_new_session=True,
-            )
-        except BaseException:
-            for fd in (status_r, reply_r, out_r):
-                os.close(fd)
-            raise
-        finally:
-            for fd in (status_w, reply_w, out_w):
-                os.close(fd)
-        return process, {"status": status_r, "reply": reply_r, "output": out_r}
+        self.zygote = zygote
 
     def run(self) -> _Step:
-        process, channels = self._spawn()
+        env = {**child_env(self.scratch), "PATH": os.environ.get("PATH", "/usr/bin:/bin")}
+        handle, channels = _spawn.spawn(self.config_path, self.scratch, env, self.zygote)
         events: queue.Queue = queue.Queue()
         for name, fd in channels.items():
             threading.Thread(target=_pump, args=(fd, name, events), daemon=True).start()
@@ -304,16 +268,15 @@ class _Child:
         buffers = {"reply": bytearray(), "status": bytearray()}
         messages, received, bad_lines, overflow = [], 0, 0, False
         progress, timed_out_at = -1, None  # request in progress; -1 while importing
-        deadline = time.monotonic() + self.timeout + _startup_allowance()
+        deadline = time.monotonic() + self.timeout + _startup_allowance(self.zygote)
         try:
             while open_channels - {"output"} and timed_out_at is None:
                 wait = deadline - time.monotonic()
                 if wait <= 0:
                     timed_out_at = progress
                     break
-                try:
-                    name, chunk = events.get(timeout=min(wait, 0.5))
-                except queue.Empty:
+                name, chunk = self._next(events, min(wait, 0.5))
+                if name is None:
                     continue
                 if not chunk:
                     open_channels.discard(name)
@@ -340,45 +303,35 @@ class _Child:
                         deadline = time.monotonic() + self.timeout
         finally:
             if timed_out_at is not None:
-                self._stop(process)
-            self._finish(process)
-        self._collect(events, buffers, open_channels)
-        status = _parse(bytes(buffers["status"]).strip()) or _status_of(process)
+                handle.terminate()  # the supervisor kills its whole tree and reports
+            self._drain(events, buffers, open_channels, GRACE)
+            if "status" in open_channels:
+                handle.kill()
+            handle.finish()
+        status = _parse(bytes(buffers["status"]).strip()) or handle.status()
         return _Step(messages, status, timed_out_at, progress, bad_lines, overflow)
 
-    def _collect(self, events: queue.Queue, buffers: dict, open_channels: set) -> None:
-        """Take what the pumps still deliver, for at most half a second after the child is
-        gone (a pipe held open by a leftover process must not hold up grading)."""
-        end = time.monotonic() + 0.5
-        while open_channels or not events.empty():
-            try:
-                name, chunk = events.get(timeout=max(0.0, end - time.monotonic()))
-            except queue.Empty:
+    @staticmethod
+    def _next(events: queue.Queue, wait: float):
+        try:
+            return events.get(timeout=max(0.0, wait))
+        except queue.Empty:
+            return None, None
+
+    def _drain(self, events: queue.Queue, buffers: dict, open_channels: set, grace: float) -> None:
+        """Take what the pumps still deliver until every pipe closed, for at most ``grace``
+        seconds (a pipe held open by a leftover process must not hold up grading)."""
+        end = time.monotonic() + grace
+        while open_channels:
+            name, chunk = self._next(events, end - time.monotonic())
+            if name is None:
                 return
             if not chunk:
                 open_channels.discard(name)
-                continue
-            if name == "output":
+            elif name == "output":
                 self.output.add(chunk)
             else:
                 buffers[name] += chunk
-
-    def _stop(self, process: subprocess.Popen) -> None:
-        """Wall-clock kill: ask the supervisor to kill its tree, then kill the whole group."""
-        try:
-            process.send_signal(signal.SIGTERM)
-            process.wait(GRACE)
-        except (subprocess.TimeoutExpired, OSError):
-            pass
-        _kill_group(process)
-
-    @staticmethod
-    def _finish(process: subprocess.Popen) -> None:
-        try:
-            process.wait(GRACE + 1)
-        except subprocess.TimeoutExpired:
-            _kill_group(process)
-            process.wait()
 
 
 def _pump(fd: int, name: str, events: queue.Queue) -> None:
@@ -399,29 +352,9 @@ def _pump(fd: int, name: str, events: queue.Queue) -> None:
             pass
 
 
-def _status_of(process: subprocess.Popen) -> dict:
-    """Where no supervisor reports, the child's own exit status (negative: a signal)."""
-    code = process.returncode
-    if code is None:
-        return {}
-    return {"code": None, "signal": -code} if code < 0 else {"code": code, "signal": None}
-
-
-def _kill_group(process: subprocess.Popen) -> None:
-    if FORK:  # the child leads its own session (start_new_session)
-        try:
-            os.killpg(process.pid, signal.SIGKILL)
-        except OSError:
-            pass
-    try:
-        process.kill()
-    except OSError:
-        pass
-
-
-def _startup_allowance() -> float:
+def _startup_allowance(zygote) -> float:
     """Extra seconds for the interpreter to start before the import deadline counts."""
-    return 2.0
+    return 0.5 if zygote is not None else 2.0
 
 
 def _lines(buffer: bytearray):

@@ -3,6 +3,9 @@ should be, and the fallbacks for platforms without the full sandbox still time o
 
 from __future__ import annotations
 
+import subprocess
+import sys
+
 import numpy as np
 import pytest
 from conftest import full_sandbox
@@ -95,10 +98,43 @@ for fd in range(3, 64):
 
 
 def test_without_fork_the_child_is_the_worker_and_still_times_out(monkeypatch):
-    from quatlearn.grading import run
+    from quatlearn.grading import _spawn
 
-    monkeypatch.setattr(run, "FORK", False)
+    monkeypatch.setattr(_spawn, "FORK", False)
     monkeypatch.setattr(_sandbox, "mode", lambda: "timeout-only")
     outcome = _run(Request("spin", cases=[[]]), Request("values", cases=[[]]))
     assert outcome.replies[0].failure == "timed out after 1 s"
     assert outcome.replies[1].results[0].value[0] == 1.5
+
+
+@full_sandbox
+def test_concurrent_graders_lease_different_uids():
+    code = ("import time; from quatlearn.grading import _sandbox; "
+            "print(_sandbox.slot_uid(0), flush=True); time.sleep(3)")
+    first = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, text=True)
+    try:
+        theirs = int(first.stdout.readline())
+        ours = {_sandbox.slot_uid(0), _sandbox.slot_uid(1)}
+        assert theirs not in ours and len(ours) == 2
+    finally:
+        first.kill()
+        first.wait()
+
+
+def test_zygote_forks_runs_like_a_fresh_child_and_survives_being_killed():
+    from quatlearn.grading import _spawn
+    from quatlearn.grading.run import PRELOAD, child_env
+
+    if not _spawn.FORK:
+        pytest.skip("the zygote needs fork")
+    zygote = _spawn.Zygote(PRELOAD, child_env("/tmp"))
+    try:
+        outcome = run_submission(Submission.from_source(PROBE), [Request("values", cases=[[]])],
+                                 limits=Limits(timeout=1), zygote=zygote)
+        assert outcome.replies[0].results[0].value[0] == 1.5
+        zygote._process.kill()
+        outcome = run_submission(Submission.from_source(PROBE), [Request("spin", cases=[[]])],
+                                 limits=Limits(timeout=1), zygote=zygote)
+        assert outcome.replies[0].failure == "timed out after 1 s"
+    finally:
+        zygote.close()
