@@ -6,6 +6,7 @@ from __future__ import annotations
 import argparse
 
 from rich.console import Console
+from rich.markup import escape
 from rich.table import Table
 
 from ..errors import GradingError, UnknownNameError
@@ -26,7 +27,7 @@ def find_set(name: str, errors: Console):
     try:
         return assign.find_set(name)
     except (UnknownNameError, GradingError) as error:
-        errors.print(f"[bold red]error:[/] {error}", highlight=False)
+        errors.print(f"[bold red]error:[/] {escape(str(error))}", highlight=False)
         return None
 
 
@@ -39,8 +40,8 @@ def show(result: SubmissionResult, console: Console, *, public_only: bool = Fals
         if public_only and check.hidden:
             continue
         mark = "[green]✓[/]" if check.passed else "[red]✗[/]"
-        name = f"{mark} {check.name}" + (" [dim](hidden)[/]" if check.hidden else "")
-        table.add_row(name, f"{check.score:g} / {check.max_score:g}", check.output)
+        name = f"{mark} {escape(check.name)}" + (" [dim](hidden)[/]" if check.hidden else "")
+        table.add_row(name, f"{check.score:g} / {check.max_score:g}", escape(check.output))
     console.print(table)
     console.print(result.output, highlight=False, markup=False)
     if result.student_output.strip():

@@ -11,6 +11,7 @@ from __future__ import annotations
 import argparse
 
 from rich.console import Console
+from rich.markup import escape
 
 from ..errors import GradingError
 from ..grading import assign, export
@@ -35,7 +36,7 @@ def run(args: argparse.Namespace) -> int:
         seed, origin = assign.grading_seed(args.seed)
         path = export.gradescope_bundle(exercise_set, args.gradescope, seed, args.wheel)
     except GradingError as error:
-        errors.print(f"[bold red]error:[/] {error}", highlight=False)
+        errors.print(f"[bold red]error:[/] {escape(str(error))}", highlight=False)
         return 2
     console.print(f"wrote {path}: upload it as the autograder of a Gradescope programming "
                   f"assignment for set {exercise_set.name}", highlight=False)

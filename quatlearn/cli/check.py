@@ -12,6 +12,7 @@ import argparse
 import json
 
 from rich.console import Console
+from rich.markup import escape
 
 from ..errors import GradingError
 from ..grading import assign
@@ -31,7 +32,7 @@ def run(args: argparse.Namespace) -> int:
     console, errors = Console(soft_wrap=True), Console(stderr=True, soft_wrap=True)
     name = args.set or assign.set_of_file(args.submission)
     if name is None:
-        errors.print(f"[bold red]error:[/] {args.submission} has no '# quatlearn exercise: <set>' "
+        errors.print(f"[bold red]error:[/] {escape(args.submission)} has no '# quatlearn exercise: <set>' "
                      "line; name the set with --set SET", highlight=False)
         return 2
     exercise_set = find_set(name, errors)
@@ -42,7 +43,7 @@ def run(args: argparse.Namespace) -> int:
         with Grader(exercise_set, options) as grader:
             result = grader.grade(args.submission)
     except GradingError as error:
-        errors.print(f"[bold red]error:[/] {error}", highlight=False)
+        errors.print(f"[bold red]error:[/] {escape(str(error))}", highlight=False)
         return 2
     show(result, console)
     hidden = _hidden_count(exercise_set)

@@ -16,6 +16,7 @@ import json
 from pathlib import Path
 
 from rich.console import Console
+from rich.markup import escape
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
 from rich.table import Table
 
@@ -47,7 +48,7 @@ def run(args: argparse.Namespace) -> int:
         return 2
     target = Path(args.submission)
     if not target.exists():
-        errors.print(f"[bold red]error:[/] no such submission: {target}", highlight=False)
+        errors.print(f"[bold red]error:[/] no such submission: {escape(str(target))}", highlight=False)
         return 2
     folder = target.is_dir() and not args.single and not _is_one_submission(target, exercise_set)
     if folder and not args.out:
@@ -61,7 +62,7 @@ def run(args: argparse.Namespace) -> int:
                 return _grade_folder(grader, target, Path(args.out), console, origin)
             result = grader.grade(target)
     except GradingError as error:
-        errors.print(f"[bold red]error:[/] {error}", highlight=False)
+        errors.print(f"[bold red]error:[/] {escape(str(error))}", highlight=False)
         return 2
     if args.json:
         print(json.dumps(report.to_gradescope(result), indent=2))
@@ -88,7 +89,7 @@ def _grade_folder(grader: Grader, folder: Path, out: Path, console: Console, ori
         table.add_column(column)
     for result in results:
         flags = " ".join(result.flags) or ("grader error" if result.grader_error else "")
-        table.add_row(result.submission, f"{result.score:g} / {result.max_score:g}", flags)
+        table.add_row(escape(result.submission), f"{result.score:g} / {result.max_score:g}", flags)
     console.print(table)
     console.print(f"results in {out}/ (one .json per submission, gradebook.csv)")
     _seed_note(origin, Console(stderr=True))

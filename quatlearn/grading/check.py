@@ -360,7 +360,7 @@ def _show(value) -> str:
     if isinstance(value, bool) or value is None:
         return str(value)
     if isinstance(value, float):
-        return f"{value:.4g}"
+        return f"{value + 0.0:.4g}"  # + 0.0 shows -0.0 as 0
     if isinstance(value, int):
         return str(value)
     if isinstance(value, (tuple, list)):
