@@ -1,4 +1,4 @@
-"""Exercise sets and submissions: find a set, load its checks, read a submission, release
+r"""Exercise sets and submissions: find a set, load its checks, read a submission, release
 the student-facing files.
 
 A set is a folder ``exercises/<NN-topic>/`` holding::
@@ -14,8 +14,11 @@ A set is a folder ``exercises/<NN-topic>/`` holding::
 A submission is a ``.py`` file, an ``.ipynb`` notebook (code cells only; lines starting
 with ``%`` or ``!`` dropped) or a folder holding one of them (plus helper modules).
 
-    >>> exercise_set = find_set("01-fundamentals")
-    >>> submission = load_submission("alice.ipynb")
+    >>> exercise_set = find_set("01")
+    >>> exercise_set.name, exercise_set.slides, exercise_set.allow
+    ('01-fundamentals', (3, 4, 5), ())
+    >>> notebook_source('{"cells": [{"cell_type": "code", "source": "%time\\nx = 1"}]}').source
+    'pass\nx = 1\n'
 """
 
 from __future__ import annotations

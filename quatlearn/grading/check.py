@@ -230,8 +230,10 @@ class ExpressionCheck:
         if isinstance(value, _wire.RejectedText):
             return None, f"your text answer is not a formula: {value.reason}"
         try:
-            return _as_tree(value), ""
-        except exprtree.TreeError as error:
+            tree = _as_tree(value)
+            exprtree.validate(tree)  # a tuple of answers is checked as one expression
+            return tree, ""
+        except (exprtree.TreeError, RecursionError) as error:
             return None, f"{self.answer} is {_describe(value)}; expected {self.returns} ({error})"
 
     def _result(self, score: float, output: str, flags=(), mistake: str = "") -> CheckResult:

@@ -19,9 +19,11 @@ Untrusted expressions are only ever rebuilt and simplified in the worker process
 (``python -m quatlearn.grading.equivalence``), which has a memory limit and is killed and
 restarted when it overruns; the trusted process only compares trees.
 
-    >>> checker = Equivalence()
-    >>> checker.decide(student_tree, reference_tree, Domain(unit=(("w", "x", "y", "z"),)))
-    Verdict(status='equivalent', method='algebraic', detail='...')
+    >>> from quatlearn.grading.exprtree import from_text
+    >>> with Equivalence() as checker:
+    ...     checker.decide(from_text("1 - 2*(y**2 + z**2)"), from_text("w**2 + x**2 - y**2 - z**2"),
+    ...                    Domain(unit=(("w", "x", "y", "z"),))).method
+    'algebraic'
 """
 
 from __future__ import annotations

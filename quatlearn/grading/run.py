@@ -447,7 +447,7 @@ def _decode_results(raw, request: Request) -> list[CaseResult]:
             continue
         try:
             results.append(CaseResult(value=_wire.decode(item.get("value") if isinstance(item, dict) else None)))
-        except (_wire.WireError, TypeError, ValueError, KeyError) as error:
+        except (_wire.WireError, TypeError, ValueError, KeyError, RecursionError) as error:
             results.append(CaseResult(error={"type": "BadValue", "message": str(error)[:300]}))
     return results
 
