@@ -60,8 +60,20 @@ def main() -> int:
         folder, out = Path(scratch) / "submissions", Path(scratch) / "out"
         folder.mkdir()
         make_submissions(set_dir, folder, args.count)
-        command = [sys.executable, "-m", "quatlearn", "grade", str(set_dir), str(folder),
-                   "--out", str(out), "--jobs", str(args.jobs), "--seed", "1"]
+        command = [
+            sys.executable,
+            "-m",
+            "quatlearn",
+            "grade",
+            str(set_dir),
+            str(folder),
+            "--out",
+            str(out),
+            "--jobs",
+            str(args.jobs),
+            "--seed",
+            "1",
+        ]
         started = time.perf_counter()
         done = subprocess.run(command, capture_output=True, text=True, check=False)
         wall = time.perf_counter() - started
@@ -74,7 +86,9 @@ def main() -> int:
     print(f"set {args.set}: {len(results)} submissions, --jobs {args.jobs}")
     print(f"wall time {wall:.1f} s (start-up and reference answers included)")
     print(f"throughput {len(results) / wall:.2f} submissions per second")
-    print(f"per submission: median {statistics.median(seconds):.2f} s, slowest {max(seconds):.2f} s")
+    print(
+        f"per submission: median {statistics.median(seconds):.2f} s, slowest {max(seconds):.2f} s"
+    )
     print("scores: " + ", ".join(f"{score} ×{n}" for score, n in sorted(scores.items())))
     return 0
 

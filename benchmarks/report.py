@@ -107,8 +107,8 @@ def _bandwidth(results: dict) -> list[str]:
         "",
         (
             f"{bw['method']}, {bw['threads']} thread(s), {bw['n']:.0e} float64 per array: "
-            f"**{gb:.1f} GB/s**, the best run of the triads before and after the timings "
-            f"(before {bw['gb_per_s_before']:.1f}, after {bw['gb_per_s_after']:.1f} GB/s). "
+            f"**{gb:.1f} GB/s**, the best of the triads run before and between the timings "
+            f"({', '.join(f'{x:.1f}' for x in bw['gb_per_s_runs'])} GB/s). "
             "The bandwidth limit of an operation is the bytes it must read and write "
             f"divided by {gb:.1f} GB/s."
         ),

@@ -152,8 +152,8 @@ def measure(args: argparse.Namespace, profile: Profile, started: float) -> dict:
     env = machine.worker_environment()
     results = {"machine": machine.describe(), "sizes": list(profile.sizes), "ops": args.ops}
 
-    _log("memory bandwidth (STREAM triad), before", started)
-    before = _bandwidth(args, profile, env)
+    _log("memory bandwidth (STREAM triad)", started)
+    triads = [_bandwidth(args, profile, env)]
 
     groups = [("peers", env)] if args.peers else []
     groups += [(f"quatlearn:{b}", {**env, "QUATLEARN_BACKEND": b}) for b in args.backends]
@@ -179,6 +179,8 @@ def measure(args: argparse.Namespace, profile: Profile, started: float) -> dict:
             continue
         results["batched"] += done["rows"]
         results["numba_loaded"][group] = done["numba_loaded"]
+        _log("memory bandwidth (STREAM triad), again", started)
+        triads.append(_bandwidth(args, profile, env))
 
     _log("one quaternion per call", started)
     libraries = [name for name in LIBRARIES if name == "quatlearn.scalar" or name in args.peers]
@@ -188,12 +190,9 @@ def measure(args: argparse.Namespace, profile: Profile, started: float) -> dict:
         env,
     )["rows"]
 
-    _log("memory bandwidth (STREAM triad), after", started)
-    after = _bandwidth(args, profile, env)
     results["bandwidth"] = {
-        **max(before, after, key=lambda b: b["gb_per_s"]),
-        "gb_per_s_before": before["gb_per_s"],
-        "gb_per_s_after": after["gb_per_s"],
+        **max(triads, key=lambda b: b["gb_per_s"]),
+        "gb_per_s_runs": [t["gb_per_s"] for t in triads],
     }
 
     _log("start-up: import time and first batched call", started)

@@ -46,15 +46,18 @@ class _Batched:
     """ns/element lookups over the batched rows."""
 
     def __init__(self, rows: list[dict]):
-        self._ns = {
-            (r["contender"], r["op"], r["n"]): r["ns_per_element"]
-            for r in rows
-            if r["status"] == "ok"
-        }
+        ok = [r for r in rows if r["status"] == "ok"]
+        self._ns = {(r["contender"], r["op"], r["n"]): r["ns_per_element"] for r in ok}
+        self._best = {(r["contender"], r["op"], r["n"]): r.get("best_ns_per_element") for r in ok}
         self.sizes = sorted({r["n"] for r in rows if r["n"] > 0})
 
     def get(self, contender: str, op: str, n: int) -> float | None:
+        """Median ns/element."""
         return self._ns.get((contender, op, n))
+
+    def best(self, contender: str, op: str, n: int) -> float | None:
+        """Fastest repeat's ns/element."""
+        return self._best.get((contender, op, n))
 
     def fastest_peer(self, op: str, n: int, peers: list[str]) -> tuple[str, float] | None:
         found = [(self.get(p, op, n), p) for p in peers if self.get(p, op, n) is not None]
@@ -82,11 +85,13 @@ def batched_targets(rows: list[dict], gb_per_s: float, peers: list[str]) -> list
                 targets.append(Target(title, goal, "not measured", "n/a"))
                 continue
             ratio = ns / limit
+            best = b.best(name, op, big) or ns
             targets.append(
                 Target(
                     title,
                     goal,
-                    f"{ratio:.2f}× ({_fmt(ns)}; limit {limit:.3g} ns)",
+                    f"{ratio:.2f}× ({_fmt(ns)}; fastest repeat {best / limit:.2f}×; "
+                    f"limit {limit:.3g} ns)",
                     _status(ratio <= bound),
                 )
             )
