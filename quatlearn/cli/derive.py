@@ -46,7 +46,8 @@ def _check(names: list[str], console: Console) -> int:
             console.print(f"[red]✗[/] {name}: {error}", highlight=False)
             continue
         errata = f"  [yellow]erratum: slide {', '.join(str(e.slide) for e in derivation.errata)}[/]" if derivation.errata else ""
-        console.print(f"[green]✓[/] {name} (slide {_slides(derivation)}){errata}", highlight=False)
+        where = f"slide {_slides(derivation)}" if derivation.slides else "beyond the slides"
+        console.print(f"[green]✓[/] {name} ({where}){errata}", highlight=False)
     elapsed = time.perf_counter() - start
     verdict = "[red]mismatch[/]" if failed else "[green]all match the slides[/]"
     console.print(f"{len(names) - failed}/{len(names)} derivations checked in {elapsed:.1f} s: {verdict}")

@@ -267,6 +267,12 @@ def _equal(lhs: Any, rhs: Any, simplify: Simplifier) -> bool:
     return simplify(sp.expand(sp.sympify(lhs) - sp.sympify(rhs))) == 0
 
 
+def negligible(expr: sp.Expr) -> sp.Expr:
+    """A claim simplifier for numerical checks: 0 when ``expr`` is below 1e-40 at 60 digits."""
+    value = sp.N(expr, 60)
+    return sp.Integer(0) if abs(value) < sp.Float("1e-40") else value
+
+
 def compare_expressions(derived: Any, printed: Any) -> list[str]:
     """Entry-by-entry comparison of a derived result with a slide's printed formula."""
     if _is_matrix(derived) or _is_matrix(printed):

@@ -13,7 +13,7 @@ from functools import partial
 import sympy as sp
 
 from . import get
-from ._core import Derivation
+from ._core import Derivation, negligible
 from .quaternion import conjugate, hamilton, norm_squared, simplify_unit
 from .symbols import axis_angle_symbols, quaternion_vector
 
@@ -29,12 +29,6 @@ _SLERP_ENDS = (
     (sp.Rational(4, 5), sp.Rational(1, 5), sp.Rational(-2, 5), sp.Rational(2, 5)),
     (sp.Rational(2, 7), sp.Rational(6, 7), sp.Rational(0), sp.Rational(3, 7)),
 )
-
-
-def _negligible(expr: sp.Expr) -> sp.Expr:
-    """Zero when ``expr`` evaluates to below 1e-40 at 60 digits (for high-precision claims)."""
-    value = sp.N(expr, 60)
-    return sp.Integer(0) if abs(value) < sp.Float("1e-40") else value
 
 
 def _simplify_after(rules: list[tuple[sp.Expr, sp.Expr]]) -> Callable[[sp.Expr], sp.Expr]:
@@ -140,7 +134,7 @@ def derive_axis_angle_from_quaternion() -> Derivation:
             f"round trip at β = {turns}·π, to 50 digits",
             angle.subs(dict(zip(q, sample))).evalf(50),
             turns * sp.pi,
-            simplify=_negligible,
+            simplify=negligible,
         )
     k = sp.Symbol("k", positive=True)
     d.claim(
@@ -252,7 +246,7 @@ def derive_slerp() -> Derivation:
             f"at exact unit quaternions and t = {fraction}: ‖q(t)‖ = 1 to 50 digits",
             norm_squared(slerp.subs({**at_ends, t: fraction})).evalf(50),
             1,
-            simplify=_negligible,
+            simplify=negligible,
         )
     rotation = get("rotation-matrix").results["matrix"]
     q = quaternion_vector()
@@ -297,7 +291,7 @@ def derive_slerp() -> Derivation:
         "check at exact unit quaternions: cos Ω equals the dot product to 50 digits",
         sp.cos(angle.subs(at_ends)).evalf(50),
         cos_omega.subs(at_ends).evalf(50),
-        simplify=_negligible,
+        simplify=negligible,
     )
     return d.conclude(
         "slerp",

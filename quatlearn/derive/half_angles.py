@@ -15,7 +15,7 @@ import random
 import sympy as sp
 
 from . import get
-from ._core import Derivation
+from ._core import Derivation, negligible
 from .quaternion import norm_squared
 from .symbols import quaternion_vector, rpy_symbols
 
@@ -88,7 +88,7 @@ def derive_rpy_half_angles() -> Derivation:
         d.claim(
             f"round trip at (φ, θ, ψ) = {tuple(sp.N(v, 8) for v in angles)} to {_DIGITS} digits",
             back, expected,
-            simplify=lambda e: 0 if abs(e) < sp.Float(10) ** (5 - _DIGITS) else e,
+            simplify=negligible,
         )
     locked = {theta: sp.pi / 2}
     d.claim(

@@ -14,7 +14,7 @@ from functools import partial
 import sympy as sp
 
 from . import get, slides
-from ._core import Derivation
+from ._core import Derivation, negligible
 from .quaternion import hamilton, norm_squared, simplify_unit
 from .symbols import axis_angle_symbols, matrix_symbols, quaternion_vector, rpy_symbols
 
@@ -116,12 +116,6 @@ def _principal_angles(rng: random.Random) -> tuple[sp.Rational, sp.Rational, sp.
     )
 
 
-def _negligible(expr: sp.Expr) -> sp.Expr:
-    """Zero when ``expr`` evaluates to below 1e-40 at 60 digits (for high-precision claims)."""
-    value = sp.N(expr, 60)
-    return sp.Integer(0) if abs(value) < sp.Float("1e-40") else value
-
-
 def derive_quaternion_to_rpy() -> Derivation:
     """Roll, pitch, yaw from a quaternion, with atan2 and asin; gimbal lock (beyond the slides)."""
     d = Derivation("quaternion-to-rpy", "From a quaternion back to roll, pitch and yaw", slides=())
@@ -192,14 +186,14 @@ def derive_quaternion_to_rpy() -> Derivation:
             f"round trip at (φ, θ, ψ) = {angles}: slide 13 to 60 digits, then back, equal to 50 digits",
             back.evalf(50),
             sp.Matrix(angles),
-            simplify=_negligible,
+            simplify=negligible,
         )
     scaled = rpy_any_norm.subs(dict(zip(q, 3 * slide_13.subs(at).evalf(60))), simultaneous=True)
     d.claim(
         f"the any-norm form recovers {angles} from 3 q as well",
         scaled.evalf(50),
         sp.Matrix(angles),
-        simplify=_negligible,
+        simplify=negligible,
     )
     # Gimbal lock.
     locked = d.step(
