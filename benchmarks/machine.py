@@ -12,6 +12,7 @@ from __future__ import annotations
 import os
 import platform
 import resource
+import subprocess
 import time
 from dataclasses import dataclass
 from importlib import metadata
@@ -61,6 +62,27 @@ def _version(name: str) -> str:
         return "not installed"
 
 
+def _commit() -> str:
+    """The work tree's commit, with ``+changes`` when it differs from it ("unknown" outside git)."""
+    here = os.path.dirname(os.path.abspath(__file__))
+    try:
+        head = subprocess.run(
+            ["git", "-C", here, "rev-parse", "--short", "HEAD"],
+            capture_output=True,
+            text=True,
+            check=True,
+        ).stdout.strip()
+        dirty = subprocess.run(
+            ["git", "-C", here, "status", "--porcelain", "--untracked-files=no"],
+            capture_output=True,
+            text=True,
+            check=True,
+        ).stdout.strip()
+    except (OSError, subprocess.CalledProcessError):
+        return "unknown"
+    return head + (" +changes" if dirty else "")
+
+
 def describe() -> dict:
     """A JSON-ready description of this machine and the installed libraries."""
     usable = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
@@ -72,6 +94,7 @@ def describe() -> dict:
         "os": platform.platform(),
         "python": platform.python_version(),
         "versions": {name: _version(name) for name in DISTRIBUTIONS},
+        "commit": _commit(),
         "openblas_environment": {name: os.environ.get(name) for name in OPENBLAS_VARIABLES},
     }
 

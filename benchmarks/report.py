@@ -66,7 +66,7 @@ def _machine(results: dict) -> list[str]:
                 f"SVML {'on' if bw.get('numba_svml') else 'off'})"
             ),
         ],
-        ["quatlearn", v["quatlearn"]],
+        ["quatlearn", f"{v['quatlearn']} (commit {m.get('commit', 'unknown')})"],
         [
             "peers",
             ", ".join(
