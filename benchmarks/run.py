@@ -218,6 +218,19 @@ def check_targets(results: dict) -> list[dict]:
     return [asdict(t) for t in found]
 
 
+def _measuring(argv: list[str]) -> list[str]:
+    """``argv`` without the output options: the command that reproduces the numbers."""
+    kept, skip = [], False
+    for arg in argv:
+        if skip:
+            skip = False
+        elif arg in ("--out", "--json"):
+            skip = True
+        elif not arg.startswith(("--out=", "--json=")):
+            kept.append(arg)
+    return kept
+
+
 def main(argv: list[str] | None = None) -> int:
     argv = sys.argv[1:] if argv is None else argv
     args = parse_args(argv)
@@ -230,7 +243,7 @@ def main(argv: list[str] | None = None) -> int:
     results["mode"] = "quick" if args.quick else "full"
     if args.sizes or args.budget or args.ops != list(OPERATIONS):
         results["mode"] += ", customised"
-    results["command"] = shlex.join(["python", "benchmarks/run.py", *argv])
+    results["command"] = shlex.join(["python", "benchmarks/run.py", *_measuring(argv)])
     results["elapsed_s"] = time.perf_counter() - started
 
     text = render(results)

@@ -1,8 +1,8 @@
 """Median wall time per call, with a time budget per measurement.
 
-One untimed call sizes the loop (the caller may pass the time of its own warm-up
-call instead, saving a call when one call takes seconds), then ``samples`` timings
-of ``loops`` calls each; the result is the median per call. Garbage collection is off while timing (``timeit`` does that).
+One call sizes the loop (when the caller's own warm-up call was slow and this one
+is as slow, it counts as a sample: a call of seconds is not repeated needlessly),
+then ``samples`` timings of ``loops`` calls each; the result is the median per call. Garbage collection is off while timing (``timeit`` does that).
 
 >>> t = median_time(timeit.Timer("x + 1", globals={"x": 1}), budget=0.01)
 >>> t.seconds < 1e-5 and t.samples >= 3
@@ -38,15 +38,23 @@ def median_time(
 ) -> Timing:
     """Median seconds per call of ``timer``, spending about ``budget`` seconds.
 
-    ``estimate`` (seconds of a warm-up call) is trusted only when it is slow, above
-    ``SLOW``: a fast warm-up call may have been dominated by compilation.
+    ``estimate`` is the time of the caller's warm-up call. When it was slow (above
+    ``SLOW``) one more call tells whether the call is slow (that call then counts as
+    the first sample) or the warm-up was compiling or loading a kernel.
     """
-    if estimate is None or estimate < SLOW:
-        estimate = timer.timeit(1)
+    kept: list[float] = []
+    probe = timer.timeit(1)
+    if estimate is not None and estimate >= SLOW and probe >= estimate / 2:
+        kept = [probe]
+    estimate = probe
     if estimate < sample_time / 10:
         estimate = timer.timeit(10) / 10
     estimate = max(estimate, 1e-9)
     loops = max(1, math.ceil(sample_time / estimate))
     samples = min(max_samples, max(min_samples, int(budget / (loops * estimate))))
-    per_call = [t / loops for t in timer.repeat(repeat=samples, number=loops)]
+    if loops > 1:
+        kept = []
+    timed = timer.repeat(repeat=samples - len(kept), number=loops)
+    per_call = kept + [t / loops for t in timed]
+    return Timing(statistics.median(per_call), min(per_call), samples, loops)
     return Timing(statistics.median(per_call), min(per_call), samples, loops)
