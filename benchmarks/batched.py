@@ -5,7 +5,7 @@ why there is no number. Results for N <= ``check_max_n`` are checked against pla
 NumPy first (quaternions up to sign), so a peer measured with the wrong component
 order shows up as ``wrong`` instead of as a fast number.
 
->>> rows = measure("peers", ["numpy"], ["product"], [8], budget=0.01)  # doctest: +SKIP
+>>> rows = measure("peers", ["numpy"], ["product"], [8], Budget(0.01))  # doctest: +SKIP
 >>> rows[0].status
 'ok'
 """
@@ -19,7 +19,7 @@ from dataclasses import dataclass
 
 from cases import OPERATIONS, Inputs, make_inputs, max_error
 from peers import Contender, load, reference
-from timing import median_time
+from timing import Budget, median_time
 
 TOLERANCE = 1e-9
 
@@ -82,7 +82,7 @@ def _measure_one(
     op: str,
     d: Inputs,
     want,
-    budget: float,
+    budget: Budget,
     limits: Limits,
     previous: Row | None,
 ) -> Row:
@@ -120,7 +120,7 @@ def measure(
     names: list[str],
     ops: list[str],
     sizes: list[int],
-    budget: float,
+    budget: Budget,
     limits: Limits = Limits(),
     check_max_n: int = 100_000,
 ) -> list[Row]:

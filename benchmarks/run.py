@@ -41,17 +41,41 @@ BACKENDS = ("numba", "numpy")
 @dataclass(frozen=True)
 class Profile:
     sizes: tuple[int, ...]
-    budget: float  # seconds per (contender, op, N)
+    budget: float  # seconds per (contender, op, N) for the peers
+    ours_budget: float  # the same for quatlearn, whose calls are the subject: more repeats
     loop_max_n: int  # largest N for pure-Python loop peers
     max_call_s: float  # skip a size whose one call the previous size predicts above this
     scalar_budget: float
+    sample_time: float  # shortest sample, seconds
     startup_runs: int
     bandwidth_n: int
     bandwidth_repeats: int
 
 
-FULL = Profile((1, 10**3, 10**5, 10**6, 10**7), 1.5, 10**5, 5.0, 0.2, 7, 20_000_000, 10)
-QUICK = Profile((1, 10**3, 10**5, 10**6), 0.1, 10**3, 1.0, 0.03, 3, 20_000_000, 5)
+FULL = Profile(
+    sizes=(1, 10**3, 10**5, 10**6, 10**7),
+    budget=1.5,
+    ours_budget=4.0,
+    loop_max_n=10**5,
+    max_call_s=5.0,
+    scalar_budget=0.2,
+    sample_time=0.01,
+    startup_runs=7,
+    bandwidth_n=20_000_000,
+    bandwidth_repeats=10,
+)
+QUICK = replace(
+    FULL,
+    sizes=(1, 10**3, 10**5, 10**6),
+    budget=0.05,
+    ours_budget=0.15,
+    loop_max_n=10**3,
+    max_call_s=1.0,
+    scalar_budget=0.03,
+    sample_time=0.003,
+    startup_runs=3,
+    bandwidth_repeats=5,
+)
 
 
 def _names(text: str, allowed) -> list[str]:
@@ -107,6 +131,7 @@ def _profile(args: argparse.Namespace) -> Profile:
     overrides = {
         "sizes": args.sizes,
         "budget": args.budget,
+        "ours_budget": args.budget,
         "startup_runs": args.startup_runs,
         "bandwidth_n": args.bandwidth_n,
     }
@@ -168,7 +193,10 @@ def measure(args: argparse.Namespace, profile: Profile, started: float) -> dict:
                     "names": args.peers,
                     "ops": args.ops,
                     "sizes": list(profile.sizes),
-                    "budget": profile.budget,
+                    "budget": {
+                        "seconds": profile.ours_budget if group != "peers" else profile.budget,
+                        "sample_time": profile.sample_time,
+                    },
                     "loop_max_n": profile.loop_max_n,
                     "max_call_s": profile.max_call_s,
                 },
@@ -186,7 +214,11 @@ def measure(args: argparse.Namespace, profile: Profile, started: float) -> dict:
     libraries = [name for name in LIBRARIES if name == "quatlearn.scalar" or name in args.peers]
     results["scalar"] = _worker(
         "scalar",
-        {"libraries": libraries, "ops": list(SCALAR_OPS), "budget": profile.scalar_budget},
+        {
+            "libraries": libraries,
+            "ops": list(SCALAR_OPS),
+            "budget": {"seconds": profile.scalar_budget, "sample_time": profile.sample_time},
+        },
         env,
     )["rows"]
 

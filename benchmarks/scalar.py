@@ -5,7 +5,7 @@ tuples for ``quatlearn.scalar``, 1-d arrays for transforms3d, ``Quaternion`` obj
 for pyquaternion, single ``Rotation`` objects for scipy, scalar ``quaternion`` for
 numpy-quaternion. Every result is checked against plain NumPy before it is timed.
 
->>> [r.library for r in measure(["numpy-quaternion"], ["product"], 0.01)]  # doctest: +SKIP
+>>> [r.library for r in measure(["numpy-quaternion"], ["product"], Budget(0.01))]  # doctest: +SKIP
 ['numpy-quaternion']
 """
 
@@ -20,7 +20,7 @@ import numpy as np
 from batched import TOLERANCE
 from cases import OPERATIONS, Inputs, make_inputs, max_error, wxyz_to_xyzw, xyzw_to_wxyz
 from peers import reference
-from timing import median_time
+from timing import Budget, median_time
 
 #: ops the targets name, plus to_matrix for context
 SCALAR_OPS = ("product", "rotate", "to_matrix", "from_rpy")
@@ -149,7 +149,7 @@ LIBRARIES: dict[str, Callable[[Inputs], dict[str, ScalarCase]]] = {
 }
 
 
-def _measure_case(library: str, op: str, case: ScalarCase, want, budget: float) -> ScalarRow:
+def _measure_case(library: str, op: str, case: ScalarCase, want, budget: Budget) -> ScalarRow:
     try:
         result = eval(case.stmt, dict(case.names))  # the benchmark's own fixed statements
         error = max_error(OPERATIONS[op], case.common(result).reshape(want.shape), want)
@@ -161,7 +161,7 @@ def _measure_case(library: str, op: str, case: ScalarCase, want, budget: float) 
     return ScalarRow(library, op, "ok", ns_per_call=timing.seconds * 1e9)
 
 
-def measure(libraries: list[str], ops: list[str], budget: float) -> list[ScalarRow]:
+def measure(libraries: list[str], ops: list[str], budget: Budget) -> list[ScalarRow]:
     """One row per library x op: median ns per call."""
     d = make_inputs(1)
     rows = []

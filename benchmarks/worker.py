@@ -12,6 +12,8 @@ import json
 import sys
 from dataclasses import asdict
 
+from timing import Budget
+
 
 def _numpy_info() -> dict:
     import numpy as np
@@ -45,21 +47,21 @@ def batched(
     names: list[str],
     ops: list[str],
     sizes: list[int],
-    budget: float,
+    budget: dict,
     loop_max_n: int,
     max_call_s: float,
 ) -> dict:
     import batched as b
 
     limits = b.Limits(loop_max_n=loop_max_n, max_call_s=max_call_s)
-    rows = b.measure(group, names, ops, sizes, budget, limits)
+    rows = b.measure(group, names, ops, sizes, Budget(**budget), limits)
     return {"rows": [asdict(r) for r in rows], "numba_loaded": "numba" in sys.modules}
 
 
-def scalar(libraries: list[str], ops: list[str], budget: float) -> dict:
+def scalar(libraries: list[str], ops: list[str], budget: dict) -> dict:
     import scalar as s
 
-    return {"rows": [asdict(r) for r in s.measure(libraries, ops, budget)]}
+    return {"rows": [asdict(r) for r in s.measure(libraries, ops, Budget(**budget))]}
 
 
 TASKS = {"bandwidth": bandwidth, "batched": batched, "scalar": scalar}
