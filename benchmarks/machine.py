@@ -144,3 +144,17 @@ class LoadMeter:
             return None
         wall = time.perf_counter() - self.wall
         return max(0.0, (busy - self.busy) - (_own_seconds() - self.own)) / wall
+
+
+def wait_until_idle(max_wait: float, threshold: float = 0.15, window: float = 5.0) -> float:
+    """Wait (up to ``max_wait`` s) until other processes use under ``threshold`` cores over
+    ``window`` s; returns the seconds waited. This process is asleep meanwhile."""
+    started = time.perf_counter()
+    while time.perf_counter() - started < max_wait:
+        before = _busy_seconds()
+        if before is None:
+            break
+        time.sleep(window)
+        if (_busy_seconds() - before) / window < threshold:
+            break
+    return time.perf_counter() - started

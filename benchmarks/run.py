@@ -122,6 +122,13 @@ def parse_args(argv: list[str]) -> argparse.Namespace:
         action="store_true",
         help="measure the triad with the NumPy fallback",
     )
+    p.add_argument(
+        "--wait-idle",
+        type=float,
+        default=0.0,
+        metavar="SECONDS",
+        help="before each measurement process, wait up to SECONDS for other load to stop",
+    )
     p.add_argument("--strict", action="store_true", help="exit 1 when a target is missed")
     return p.parse_args(argv)
 
@@ -142,8 +149,10 @@ def _log(message: str, started: float) -> None:
     print(f"[{time.perf_counter() - started:6.1f} s] {message}", file=sys.stderr, flush=True)
 
 
-def _worker(task: str, arguments: dict, env: dict[str, str]) -> dict:
+def _worker(task: str, arguments: dict, env: dict[str, str], wait_idle: float = 0.0) -> dict:
     """Run ``task`` in a fresh process; raise RuntimeError with its last error line."""
+    if wait_idle:
+        machine.wait_until_idle(wait_idle)
     with tempfile.TemporaryDirectory() as scratch:
         out = Path(scratch) / "result.json"
         done = subprocess.run(
@@ -169,7 +178,7 @@ def _bandwidth(args: argparse.Namespace, profile: Profile, env: dict[str, str]) 
         "repeats": profile.bandwidth_repeats,
         "use_numba": not args.no_numba_bandwidth,
     }
-    return _worker("bandwidth", arguments, env)
+    return _worker("bandwidth", arguments, env, args.wait_idle)
 
 
 def measure(args: argparse.Namespace, profile: Profile, started: float) -> dict:
@@ -201,6 +210,7 @@ def measure(args: argparse.Namespace, profile: Profile, started: float) -> dict:
                     "max_call_s": profile.max_call_s,
                 },
                 group_env,
+                args.wait_idle,
             )
         except RuntimeError as problem:
             results["batched"].append(_error_row(group, problem))
@@ -220,6 +230,7 @@ def measure(args: argparse.Namespace, profile: Profile, started: float) -> dict:
             "budget": {"seconds": profile.scalar_budget, "sample_time": profile.sample_time},
         },
         env,
+        args.wait_idle,
     )["rows"]
 
     results["bandwidth"] = {
