@@ -78,15 +78,12 @@ def output(function: str, kernel: str, shape: tuple[int, ...], dtype: np.dtype, 
     return out
 
 
-def _rows(array: np.ndarray, size: int, shape: tuple[int, ...], n: int) -> np.ndarray:
-    """``array`` broadcast to ``shape`` as C-contiguous rows ``(n, size)`` (``(n,)`` for scalars)."""
-    rows = (n, size) if size else (n,)
-    if array.shape == rows and array.flags.c_contiguous:
-        return array
+def _rows(array: np.ndarray, size: int, shape: tuple[int, ...]) -> np.ndarray:
+    """``array`` broadcast to ``shape`` as flat C-contiguous rows (what the numba kernels take)."""
     full = shape + _TRAILING[size]
     if array.shape != full:
         array = np.broadcast_to(array, full)
-    return np.ascontiguousarray(array).reshape(rows)
+    return np.ascontiguousarray(array).reshape(-1)
 
 
 def _flat(out: np.ndarray, shape: tuple[int, ...]) -> np.ndarray | None:
@@ -108,7 +105,7 @@ def run(function: str, kernel: str, arrays: list[np.ndarray], shape: tuple[int, 
     size = math.prod(trailing) if trailing else 0
     numba = _backend.name() == "numba"
     n = math.prod(shape)
-    flat_shape = ((n, size) if size else (n,)) if numba else shape + ((size,) if size else ())
+    flat_shape = (n * max(size, 1),) if numba else shape + ((size,) if size else ())
     target = _flat(out, flat_shape)
     scratch = target is None or (numba and not target.flags.c_contiguous)
     if scratch:
@@ -116,7 +113,7 @@ def run(function: str, kernel: str, arrays: list[np.ndarray], shape: tuple[int, 
     try:
         if numba:
             if n:
-                inputs = [_rows(a, s, shape, n) for (_, s), a in zip(signature, arrays)]
+                inputs = [_rows(a, s, shape) for (_, s), a in zip(signature, arrays)]
                 _backend.numba_kernel(kernel, n >= _backend.PARALLEL_THRESHOLD)(*inputs, target)
         else:
             inputs = [a.reshape(a.shape[:-2] + (9,)) if s == 9 else a
@@ -142,35 +139,40 @@ def _zero_error(function: str, signature, arrays) -> ValueError:
     return ValueError(f"{function}(): division by zero (degenerate input)")
 
 
+_F64 = np.dtype(np.float64)
+
+
 def _fast_path(function: str, kernel: str, arguments: tuple, out) -> np.ndarray | None:
     """The whole call for C-contiguous float64 rows of one length on the numba backend.
 
     Returns None (and does nothing) for anything else, which then takes the general path.
+    At N ≈ 1000 every attribute read here is a few percent of the call, hence the terse checks.
     """
     signature, trailing = SIGNATURES[kernel]
     first = arguments[0]
-    if type(first) is not np.ndarray or first.dtype != np.float64 or not first.ndim:
+    if type(first) is not np.ndarray or first.dtype is not _F64 or not first.ndim:
         return None
     if _backend.name() != "numba":
         return None
     n = first.shape[0]
+    flat = []
     for (_, size), array in zip(signature, arguments):
         if (
             type(array) is not np.ndarray
-            or array.dtype != np.float64
+            or array.dtype is not _F64
             or array.shape != ((n, size) if size else (n,))
             or not array.flags.c_contiguous
         ):
             return None  # matrices arrive as (n, 3, 3) and fail here: the general path reshapes
+        flat.append(array.ravel())
     expected = (n,) + trailing
     if out is None:
         out = np.empty(expected)
-    elif not (type(out) is np.ndarray and out.shape == expected and out.dtype == np.float64
+    elif not (type(out) is np.ndarray and out.shape == expected and out.dtype is _F64
               and out.flags.c_contiguous and out.flags.writeable):
         return None
-    target = out.reshape(n, 9) if trailing == (3, 3) else out
     try:
-        _backend.numba_kernel(kernel, n >= _backend.PARALLEL_THRESHOLD)(*arguments, target)
+        _backend.numba_kernel(kernel, n >= _backend.PARALLEL_THRESHOLD)(*flat, out.ravel())
     except ZeroDivisionError:
         raise _zero_error(function, signature, list(arguments)) from None
     return out

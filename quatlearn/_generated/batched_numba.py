@@ -35,75 +35,75 @@ from numba import prange
 
 def multiply_serial(p, q, out):
     """Hamilton product p q. (p: (w, x, y, z); q: (w, x, y, z); derivation 'product')."""
-    for i in range(out.shape[0]):
-        w1 = p[i, 0]
-        x1 = p[i, 1]
-        y1 = p[i, 2]
-        z1 = p[i, 3]
-        w2 = q[i, 0]
-        x2 = q[i, 1]
-        y2 = q[i, 2]
-        z2 = q[i, 3]
-        out[i, 0] = w1*w2 - x1*x2 - y1*y2 - z1*z2
-        out[i, 1] = w1*x2 + w2*x1 + y1*z2 - y2*z1
-        out[i, 2] = w1*y2 + w2*y1 - x1*z2 + x2*z1
-        out[i, 3] = w1*z2 + w2*z1 + x1*y2 - x2*y1
+    for i in range(out.shape[0] // 4):
+        w1 = p[4*i + 0]
+        x1 = p[4*i + 1]
+        y1 = p[4*i + 2]
+        z1 = p[4*i + 3]
+        w2 = q[4*i + 0]
+        x2 = q[4*i + 1]
+        y2 = q[4*i + 2]
+        z2 = q[4*i + 3]
+        out[4*i + 0] = w1*w2 - x1*x2 - y1*y2 - z1*z2
+        out[4*i + 1] = w1*x2 + w2*x1 + y1*z2 - y2*z1
+        out[4*i + 2] = w1*y2 + w2*y1 - x1*z2 + x2*z1
+        out[4*i + 3] = w1*z2 + w2*z1 + x1*y2 - x2*y1
     return out
 
 
 def multiply_parallel(p, q, out):
     """Hamilton product p q. (p: (w, x, y, z); q: (w, x, y, z); derivation 'product')."""
-    for i in prange(out.shape[0]):
-        w1 = p[i, 0]
-        x1 = p[i, 1]
-        y1 = p[i, 2]
-        z1 = p[i, 3]
-        w2 = q[i, 0]
-        x2 = q[i, 1]
-        y2 = q[i, 2]
-        z2 = q[i, 3]
-        out[i, 0] = w1*w2 - x1*x2 - y1*y2 - z1*z2
-        out[i, 1] = w1*x2 + w2*x1 + y1*z2 - y2*z1
-        out[i, 2] = w1*y2 + w2*y1 - x1*z2 + x2*z1
-        out[i, 3] = w1*z2 + w2*z1 + x1*y2 - x2*y1
+    for i in prange(out.shape[0] // 4):
+        w1 = p[4*i + 0]
+        x1 = p[4*i + 1]
+        y1 = p[4*i + 2]
+        z1 = p[4*i + 3]
+        w2 = q[4*i + 0]
+        x2 = q[4*i + 1]
+        y2 = q[4*i + 2]
+        z2 = q[4*i + 3]
+        out[4*i + 0] = w1*w2 - x1*x2 - y1*y2 - z1*z2
+        out[4*i + 1] = w1*x2 + w2*x1 + y1*z2 - y2*z1
+        out[4*i + 2] = w1*y2 + w2*y1 - x1*z2 + x2*z1
+        out[4*i + 3] = w1*z2 + w2*z1 + x1*y2 - x2*y1
     return out
 
 
 def conjugate_serial(q, out):
     """Conjugate q*. (q: (w, x, y, z); derivation 'inverse')."""
-    for i in range(out.shape[0]):
-        w = q[i, 0]
-        x = q[i, 1]
-        y = q[i, 2]
-        z = q[i, 3]
-        out[i, 0] = w
-        out[i, 1] = -x
-        out[i, 2] = -y
-        out[i, 3] = -z
+    for i in range(out.shape[0] // 4):
+        w = q[4*i + 0]
+        x = q[4*i + 1]
+        y = q[4*i + 2]
+        z = q[4*i + 3]
+        out[4*i + 0] = w
+        out[4*i + 1] = -x
+        out[4*i + 2] = -y
+        out[4*i + 3] = -z
     return out
 
 
 def conjugate_parallel(q, out):
     """Conjugate q*. (q: (w, x, y, z); derivation 'inverse')."""
-    for i in prange(out.shape[0]):
-        w = q[i, 0]
-        x = q[i, 1]
-        y = q[i, 2]
-        z = q[i, 3]
-        out[i, 0] = w
-        out[i, 1] = -x
-        out[i, 2] = -y
-        out[i, 3] = -z
+    for i in prange(out.shape[0] // 4):
+        w = q[4*i + 0]
+        x = q[4*i + 1]
+        y = q[4*i + 2]
+        z = q[4*i + 3]
+        out[4*i + 0] = w
+        out[4*i + 1] = -x
+        out[4*i + 2] = -y
+        out[4*i + 3] = -z
     return out
 
 
 def norm_serial(q, out):
     """Magnitude ‖q‖. (q: (w, x, y, z); derivation 'inverse')."""
     for i in range(out.shape[0]):
-        w = q[i, 0]
-        x = q[i, 1]
-        y = q[i, 2]
-        z = q[i, 3]
+        w = q[4*i + 0]
+        x = q[4*i + 1]
+        y = q[4*i + 2]
+        z = q[4*i + 3]
         out[i] = sqrt(w*w + x*x + y*y + z*z)
     return out
 
@@ -111,121 +111,121 @@ def norm_serial(q, out):
 def norm_parallel(q, out):
     """Magnitude ‖q‖. (q: (w, x, y, z); derivation 'inverse')."""
     for i in prange(out.shape[0]):
-        w = q[i, 0]
-        x = q[i, 1]
-        y = q[i, 2]
-        z = q[i, 3]
+        w = q[4*i + 0]
+        x = q[4*i + 1]
+        y = q[4*i + 2]
+        z = q[4*i + 3]
         out[i] = sqrt(w*w + x*x + y*y + z*z)
     return out
 
 
 def inverse_serial(q, out):
     """Inverse q*/‖q‖² (q ≠ 0). (q: (w, x, y, z); derivation 'inverse')."""
-    for i in range(out.shape[0]):
-        w = q[i, 0]
-        x = q[i, 1]
-        y = q[i, 2]
-        z = q[i, 3]
+    for i in range(out.shape[0] // 4):
+        w = q[4*i + 0]
+        x = q[4*i + 1]
+        y = q[4*i + 2]
+        z = q[4*i + 3]
         tmp0 = 1/(w*w + x*x + y*y + z*z)
-        out[i, 0] = tmp0*w
-        out[i, 1] = -tmp0*x
-        out[i, 2] = -tmp0*y
-        out[i, 3] = -tmp0*z
+        out[4*i + 0] = tmp0*w
+        out[4*i + 1] = -tmp0*x
+        out[4*i + 2] = -tmp0*y
+        out[4*i + 3] = -tmp0*z
     return out
 
 
 def inverse_parallel(q, out):
     """Inverse q*/‖q‖² (q ≠ 0). (q: (w, x, y, z); derivation 'inverse')."""
-    for i in prange(out.shape[0]):
-        w = q[i, 0]
-        x = q[i, 1]
-        y = q[i, 2]
-        z = q[i, 3]
+    for i in prange(out.shape[0] // 4):
+        w = q[4*i + 0]
+        x = q[4*i + 1]
+        y = q[4*i + 2]
+        z = q[4*i + 3]
         tmp0 = 1/(w*w + x*x + y*y + z*z)
-        out[i, 0] = tmp0*w
-        out[i, 1] = -tmp0*x
-        out[i, 2] = -tmp0*y
-        out[i, 3] = -tmp0*z
+        out[4*i + 0] = tmp0*w
+        out[4*i + 1] = -tmp0*x
+        out[4*i + 2] = -tmp0*y
+        out[4*i + 3] = -tmp0*z
     return out
 
 
 def normalize_serial(q, out):
     """q/‖q‖ (q ≠ 0). (q: (w, x, y, z); derivation 'normalize')."""
-    for i in range(out.shape[0]):
-        w = q[i, 0]
-        x = q[i, 1]
-        y = q[i, 2]
-        z = q[i, 3]
+    for i in range(out.shape[0] // 4):
+        w = q[4*i + 0]
+        x = q[4*i + 1]
+        y = q[4*i + 2]
+        z = q[4*i + 3]
         tmp0 = 1/sqrt(w*w + x*x + y*y + z*z)
-        out[i, 0] = tmp0*w
-        out[i, 1] = tmp0*x
-        out[i, 2] = tmp0*y
-        out[i, 3] = tmp0*z
+        out[4*i + 0] = tmp0*w
+        out[4*i + 1] = tmp0*x
+        out[4*i + 2] = tmp0*y
+        out[4*i + 3] = tmp0*z
     return out
 
 
 def normalize_parallel(q, out):
     """q/‖q‖ (q ≠ 0). (q: (w, x, y, z); derivation 'normalize')."""
-    for i in prange(out.shape[0]):
-        w = q[i, 0]
-        x = q[i, 1]
-        y = q[i, 2]
-        z = q[i, 3]
+    for i in prange(out.shape[0] // 4):
+        w = q[4*i + 0]
+        x = q[4*i + 1]
+        y = q[4*i + 2]
+        z = q[4*i + 3]
         tmp0 = 1/sqrt(w*w + x*x + y*y + z*z)
-        out[i, 0] = tmp0*w
-        out[i, 1] = tmp0*x
-        out[i, 2] = tmp0*y
-        out[i, 3] = tmp0*z
+        out[4*i + 0] = tmp0*w
+        out[4*i + 1] = tmp0*x
+        out[4*i + 2] = tmp0*y
+        out[4*i + 3] = tmp0*z
     return out
 
 
 def rotate_serial(q, v, out):
     """Vector part of q (0, v) q⁻¹ (q ≠ 0). (q: (w, x, y, z); v: (x, y, z); derivation 'point-rotation')."""
-    for i in range(out.shape[0]):
-        w = q[i, 0]
-        x = q[i, 1]
-        y = q[i, 2]
-        z = q[i, 3]
-        x_A = v[i, 0]
-        y_A = v[i, 1]
-        z_A = v[i, 2]
+    for i in range(out.shape[0] // 3):
+        w = q[4*i + 0]
+        x = q[4*i + 1]
+        y = q[4*i + 2]
+        z = q[4*i + 3]
+        x_A = v[3*i + 0]
+        y_A = v[3*i + 1]
+        z_A = v[3*i + 2]
         tmp0 = y*z_A - y_A*z
         tmp1 = x*y_A - x_A*y
         tmp2 = x*z_A - x_A*z
         tmp3 = 2/(w*w + x*x + y*y + z*z)
-        out[i, 0] = tmp3*(tmp0*w + tmp1*y + tmp2*z) + x_A
-        out[i, 1] = -tmp3*(-tmp0*z + tmp1*x + tmp2*w) + y_A
-        out[i, 2] = -tmp3*(tmp0*y - tmp1*w + tmp2*x) + z_A
+        out[3*i + 0] = tmp3*(tmp0*w + tmp1*y + tmp2*z) + x_A
+        out[3*i + 1] = -tmp3*(-tmp0*z + tmp1*x + tmp2*w) + y_A
+        out[3*i + 2] = -tmp3*(tmp0*y - tmp1*w + tmp2*x) + z_A
     return out
 
 
 def rotate_parallel(q, v, out):
     """Vector part of q (0, v) q⁻¹ (q ≠ 0). (q: (w, x, y, z); v: (x, y, z); derivation 'point-rotation')."""
-    for i in prange(out.shape[0]):
-        w = q[i, 0]
-        x = q[i, 1]
-        y = q[i, 2]
-        z = q[i, 3]
-        x_A = v[i, 0]
-        y_A = v[i, 1]
-        z_A = v[i, 2]
+    for i in prange(out.shape[0] // 3):
+        w = q[4*i + 0]
+        x = q[4*i + 1]
+        y = q[4*i + 2]
+        z = q[4*i + 3]
+        x_A = v[3*i + 0]
+        y_A = v[3*i + 1]
+        z_A = v[3*i + 2]
         tmp0 = y*z_A - y_A*z
         tmp1 = x*y_A - x_A*y
         tmp2 = x*z_A - x_A*z
         tmp3 = 2/(w*w + x*x + y*y + z*z)
-        out[i, 0] = tmp3*(tmp0*w + tmp1*y + tmp2*z) + x_A
-        out[i, 1] = -tmp3*(-tmp0*z + tmp1*x + tmp2*w) + y_A
-        out[i, 2] = -tmp3*(tmp0*y - tmp1*w + tmp2*x) + z_A
+        out[3*i + 0] = tmp3*(tmp0*w + tmp1*y + tmp2*z) + x_A
+        out[3*i + 1] = -tmp3*(-tmp0*z + tmp1*x + tmp2*w) + y_A
+        out[3*i + 2] = -tmp3*(tmp0*y - tmp1*w + tmp2*x) + z_A
     return out
 
 
 def to_matrix_serial(q, out):
     """Rotation matrix of q, row-major (q ≠ 0). (q: (w, x, y, z); derivation 'rotation-matrix')."""
-    for i in range(out.shape[0]):
-        w = q[i, 0]
-        x = q[i, 1]
-        y = q[i, 2]
-        z = q[i, 3]
+    for i in range(out.shape[0] // 9):
+        w = q[4*i + 0]
+        x = q[4*i + 1]
+        y = q[4*i + 2]
+        z = q[4*i + 3]
         tmp0 = y*y
         tmp1 = z*z
         tmp2 = w*w
@@ -242,25 +242,25 @@ def to_matrix_serial(q, out):
         tmp13 = tmp2 - tmp3
         tmp14 = w*x
         tmp15 = y*z
-        out[i, 0] = tmp5*(tmp4 + tmp6 + tmp7)
-        out[i, 1] = -tmp10*(tmp8 - tmp9)
-        out[i, 2] = tmp10*(tmp11 + tmp12)
-        out[i, 3] = tmp10*(tmp8 + tmp9)
-        out[i, 4] = tmp5*(tmp0 + tmp13 + tmp7)
-        out[i, 5] = -tmp10*(tmp14 - tmp15)
-        out[i, 6] = -tmp10*(tmp11 - tmp12)
-        out[i, 7] = tmp10*(tmp14 + tmp15)
-        out[i, 8] = tmp5*(tmp1 + tmp13 + tmp6)
+        out[9*i + 0] = tmp5*(tmp4 + tmp6 + tmp7)
+        out[9*i + 1] = -tmp10*(tmp8 - tmp9)
+        out[9*i + 2] = tmp10*(tmp11 + tmp12)
+        out[9*i + 3] = tmp10*(tmp8 + tmp9)
+        out[9*i + 4] = tmp5*(tmp0 + tmp13 + tmp7)
+        out[9*i + 5] = -tmp10*(tmp14 - tmp15)
+        out[9*i + 6] = -tmp10*(tmp11 - tmp12)
+        out[9*i + 7] = tmp10*(tmp14 + tmp15)
+        out[9*i + 8] = tmp5*(tmp1 + tmp13 + tmp6)
     return out
 
 
 def to_matrix_parallel(q, out):
     """Rotation matrix of q, row-major (q ≠ 0). (q: (w, x, y, z); derivation 'rotation-matrix')."""
-    for i in prange(out.shape[0]):
-        w = q[i, 0]
-        x = q[i, 1]
-        y = q[i, 2]
-        z = q[i, 3]
+    for i in prange(out.shape[0] // 9):
+        w = q[4*i + 0]
+        x = q[4*i + 1]
+        y = q[4*i + 2]
+        z = q[4*i + 3]
         tmp0 = y*y
         tmp1 = z*z
         tmp2 = w*w
@@ -277,53 +277,53 @@ def to_matrix_parallel(q, out):
         tmp13 = tmp2 - tmp3
         tmp14 = w*x
         tmp15 = y*z
-        out[i, 0] = tmp5*(tmp4 + tmp6 + tmp7)
-        out[i, 1] = -tmp10*(tmp8 - tmp9)
-        out[i, 2] = tmp10*(tmp11 + tmp12)
-        out[i, 3] = tmp10*(tmp8 + tmp9)
-        out[i, 4] = tmp5*(tmp0 + tmp13 + tmp7)
-        out[i, 5] = -tmp10*(tmp14 - tmp15)
-        out[i, 6] = -tmp10*(tmp11 - tmp12)
-        out[i, 7] = tmp10*(tmp14 + tmp15)
-        out[i, 8] = tmp5*(tmp1 + tmp13 + tmp6)
+        out[9*i + 0] = tmp5*(tmp4 + tmp6 + tmp7)
+        out[9*i + 1] = -tmp10*(tmp8 - tmp9)
+        out[9*i + 2] = tmp10*(tmp11 + tmp12)
+        out[9*i + 3] = tmp10*(tmp8 + tmp9)
+        out[9*i + 4] = tmp5*(tmp0 + tmp13 + tmp7)
+        out[9*i + 5] = -tmp10*(tmp14 - tmp15)
+        out[9*i + 6] = -tmp10*(tmp11 - tmp12)
+        out[9*i + 7] = tmp10*(tmp14 + tmp15)
+        out[9*i + 8] = tmp5*(tmp1 + tmp13 + tmp6)
     return out
 
 
 def from_axis_angle_serial(axis, angle, out):
     """cos(β/2) + sin(β/2) a/‖a‖ (a ≠ 0). (axis: (x, y, z); angle: angle in radians; derivation 'axis-angle')."""
-    for i in range(out.shape[0]):
-        a_x = axis[i, 0]
-        a_y = axis[i, 1]
-        a_z = axis[i, 2]
+    for i in range(out.shape[0] // 4):
+        a_x = axis[3*i + 0]
+        a_y = axis[3*i + 1]
+        a_z = axis[3*i + 2]
         beta = angle[i]
         tmp0 = (1/2)*beta
         tmp1 = sin(tmp0)/sqrt(a_x*a_x + a_y*a_y + a_z*a_z)
-        out[i, 0] = cos(tmp0)
-        out[i, 1] = a_x*tmp1
-        out[i, 2] = a_y*tmp1
-        out[i, 3] = a_z*tmp1
+        out[4*i + 0] = cos(tmp0)
+        out[4*i + 1] = a_x*tmp1
+        out[4*i + 2] = a_y*tmp1
+        out[4*i + 3] = a_z*tmp1
     return out
 
 
 def from_axis_angle_parallel(axis, angle, out):
     """cos(β/2) + sin(β/2) a/‖a‖ (a ≠ 0). (axis: (x, y, z); angle: angle in radians; derivation 'axis-angle')."""
-    for i in prange(out.shape[0]):
-        a_x = axis[i, 0]
-        a_y = axis[i, 1]
-        a_z = axis[i, 2]
+    for i in prange(out.shape[0] // 4):
+        a_x = axis[3*i + 0]
+        a_y = axis[3*i + 1]
+        a_z = axis[3*i + 2]
         beta = angle[i]
         tmp0 = (1/2)*beta
         tmp1 = sin(tmp0)/sqrt(a_x*a_x + a_y*a_y + a_z*a_z)
-        out[i, 0] = cos(tmp0)
-        out[i, 1] = a_x*tmp1
-        out[i, 2] = a_y*tmp1
-        out[i, 3] = a_z*tmp1
+        out[4*i + 0] = cos(tmp0)
+        out[4*i + 1] = a_x*tmp1
+        out[4*i + 2] = a_y*tmp1
+        out[4*i + 3] = a_z*tmp1
     return out
 
 
 def from_rpy_serial(roll, pitch, yaw, out):
     """q_z(yaw) q_y(pitch) q_x(roll) (slide 13). (roll: about x, radians; pitch: about y, radians; yaw: about z, radians; derivation 'rpy-to-quaternion')."""
-    for i in range(out.shape[0]):
+    for i in range(out.shape[0] // 4):
         phi = roll[i]
         theta = pitch[i]
         psi = yaw[i]
@@ -339,16 +339,16 @@ def from_rpy_serial(roll, pitch, yaw, out):
         tmp9 = cos(tmp4)
         tmp10 = tmp8*tmp9
         tmp11 = tmp5*tmp8
-        out[i, 0] = tmp1*tmp6 + tmp10*tmp7
-        out[i, 1] = tmp1*tmp10 - tmp6*tmp7
-        out[i, 2] = tmp1*tmp3*tmp9 + tmp11*tmp7
-        out[i, 3] = -tmp1*tmp11 + tmp3*tmp7*tmp9
+        out[4*i + 0] = tmp1*tmp6 + tmp10*tmp7
+        out[4*i + 1] = tmp1*tmp10 - tmp6*tmp7
+        out[4*i + 2] = tmp1*tmp3*tmp9 + tmp11*tmp7
+        out[4*i + 3] = -tmp1*tmp11 + tmp3*tmp7*tmp9
     return out
 
 
 def from_rpy_parallel(roll, pitch, yaw, out):
     """q_z(yaw) q_y(pitch) q_x(roll) (slide 13). (roll: about x, radians; pitch: about y, radians; yaw: about z, radians; derivation 'rpy-to-quaternion')."""
-    for i in prange(out.shape[0]):
+    for i in prange(out.shape[0] // 4):
         phi = roll[i]
         theta = pitch[i]
         psi = yaw[i]
@@ -364,187 +364,187 @@ def from_rpy_parallel(roll, pitch, yaw, out):
         tmp9 = cos(tmp4)
         tmp10 = tmp8*tmp9
         tmp11 = tmp5*tmp8
-        out[i, 0] = tmp1*tmp6 + tmp10*tmp7
-        out[i, 1] = tmp1*tmp10 - tmp6*tmp7
-        out[i, 2] = tmp1*tmp3*tmp9 + tmp11*tmp7
-        out[i, 3] = -tmp1*tmp11 + tmp3*tmp7*tmp9
+        out[4*i + 0] = tmp1*tmp6 + tmp10*tmp7
+        out[4*i + 1] = tmp1*tmp10 - tmp6*tmp7
+        out[4*i + 2] = tmp1*tmp3*tmp9 + tmp11*tmp7
+        out[4*i + 3] = -tmp1*tmp11 + tmp3*tmp7*tmp9
     return out
 
 
 def to_rpy_regular_serial(q, out):
     """(roll, pitch, yaw) from the half-angle sums roll ± yaw; any non-zero q. (q: (w, x, y, z); derivation 'rpy-half-angles')."""
-    for i in range(out.shape[0]):
-        w = q[i, 0]
-        x = q[i, 1]
-        y = q[i, 2]
-        z = q[i, 3]
+    for i in range(out.shape[0] // 3):
+        w = q[4*i + 0]
+        x = q[4*i + 1]
+        y = q[4*i + 2]
+        z = q[4*i + 3]
         tmp0 = x - z
         tmp1 = w + y
         tmp2 = atan2(tmp0, tmp1)
         tmp3 = x + z
         tmp4 = w - y
         tmp5 = atan2(tmp3, tmp4)
-        out[i, 0] = tmp2 + tmp5
-        out[i, 1] = 2*atan2(sqrt(tmp0*tmp0 + tmp1*tmp1), sqrt(tmp3*tmp3 + tmp4*tmp4)) - 1/2*pi
-        out[i, 2] = -tmp2 + tmp5
+        out[3*i + 0] = tmp2 + tmp5
+        out[3*i + 1] = 2*atan2(sqrt(tmp0*tmp0 + tmp1*tmp1), sqrt(tmp3*tmp3 + tmp4*tmp4)) - 1/2*pi
+        out[3*i + 2] = -tmp2 + tmp5
     return out
 
 
 def to_rpy_regular_parallel(q, out):
     """(roll, pitch, yaw) from the half-angle sums roll ± yaw; any non-zero q. (q: (w, x, y, z); derivation 'rpy-half-angles')."""
-    for i in prange(out.shape[0]):
-        w = q[i, 0]
-        x = q[i, 1]
-        y = q[i, 2]
-        z = q[i, 3]
+    for i in prange(out.shape[0] // 3):
+        w = q[4*i + 0]
+        x = q[4*i + 1]
+        y = q[4*i + 2]
+        z = q[4*i + 3]
         tmp0 = x - z
         tmp1 = w + y
         tmp2 = atan2(tmp0, tmp1)
         tmp3 = x + z
         tmp4 = w - y
         tmp5 = atan2(tmp3, tmp4)
-        out[i, 0] = tmp2 + tmp5
-        out[i, 1] = 2*atan2(sqrt(tmp0*tmp0 + tmp1*tmp1), sqrt(tmp3*tmp3 + tmp4*tmp4)) - 1/2*pi
-        out[i, 2] = -tmp2 + tmp5
+        out[3*i + 0] = tmp2 + tmp5
+        out[3*i + 1] = 2*atan2(sqrt(tmp0*tmp0 + tmp1*tmp1), sqrt(tmp3*tmp3 + tmp4*tmp4)) - 1/2*pi
+        out[3*i + 2] = -tmp2 + tmp5
     return out
 
 
 def lock_terms_serial(q, out):
     """((w−y)² + (x+z)², (w+y)² + (x−z)²)/‖q‖²: 1 ∓ sin(pitch); 0 at gimbal lock. (q: (w, x, y, z); derivation 'rpy-half-angles')."""
-    for i in range(out.shape[0]):
-        w = q[i, 0]
-        x = q[i, 1]
-        y = q[i, 2]
-        z = q[i, 3]
+    for i in range(out.shape[0] // 2):
+        w = q[4*i + 0]
+        x = q[4*i + 1]
+        y = q[4*i + 2]
+        z = q[4*i + 3]
         tmp0 = 1/(w*w + x*x + y*y + z*z)
-        out[i, 0] = tmp0*((w - y)*(w - y) + (x + z)*(x + z))
-        out[i, 1] = tmp0*((w + y)*(w + y) + (x - z)*(x - z))
+        out[2*i + 0] = tmp0*((w - y)*(w - y) + (x + z)*(x + z))
+        out[2*i + 1] = tmp0*((w + y)*(w + y) + (x - z)*(x - z))
     return out
 
 
 def lock_terms_parallel(q, out):
     """((w−y)² + (x+z)², (w+y)² + (x−z)²)/‖q‖²: 1 ∓ sin(pitch); 0 at gimbal lock. (q: (w, x, y, z); derivation 'rpy-half-angles')."""
-    for i in prange(out.shape[0]):
-        w = q[i, 0]
-        x = q[i, 1]
-        y = q[i, 2]
-        z = q[i, 3]
+    for i in prange(out.shape[0] // 2):
+        w = q[4*i + 0]
+        x = q[4*i + 1]
+        y = q[4*i + 2]
+        z = q[4*i + 3]
         tmp0 = 1/(w*w + x*x + y*y + z*z)
-        out[i, 0] = tmp0*((w - y)*(w - y) + (x + z)*(x + z))
-        out[i, 1] = tmp0*((w + y)*(w + y) + (x - z)*(x - z))
+        out[2*i + 0] = tmp0*((w - y)*(w - y) + (x + z)*(x + z))
+        out[2*i + 1] = tmp0*((w + y)*(w + y) + (x - z)*(x - z))
     return out
 
 
 def gimbal_north_serial(q, out):
     """(roll, π/2, 0) at pitch = +90°. (q: (w, x, y, z); derivation 'quaternion-to-rpy')."""
-    for i in range(out.shape[0]):
-        w = q[i, 0]
-        x = q[i, 1]
-        out[i, 0] = 2*atan2(x, w)
-        out[i, 1] = (1/2)*pi
-        out[i, 2] = 0
+    for i in range(out.shape[0] // 3):
+        w = q[4*i + 0]
+        x = q[4*i + 1]
+        out[3*i + 0] = 2*atan2(x, w)
+        out[3*i + 1] = (1/2)*pi
+        out[3*i + 2] = 0
     return out
 
 
 def gimbal_north_parallel(q, out):
     """(roll, π/2, 0) at pitch = +90°. (q: (w, x, y, z); derivation 'quaternion-to-rpy')."""
-    for i in prange(out.shape[0]):
-        w = q[i, 0]
-        x = q[i, 1]
-        out[i, 0] = 2*atan2(x, w)
-        out[i, 1] = (1/2)*pi
-        out[i, 2] = 0
+    for i in prange(out.shape[0] // 3):
+        w = q[4*i + 0]
+        x = q[4*i + 1]
+        out[3*i + 0] = 2*atan2(x, w)
+        out[3*i + 1] = (1/2)*pi
+        out[3*i + 2] = 0
     return out
 
 
 def gimbal_south_serial(q, out):
     """(roll, −π/2, 0) at pitch = −90°. (q: (w, x, y, z); derivation 'quaternion-to-rpy')."""
-    for i in range(out.shape[0]):
-        w = q[i, 0]
-        x = q[i, 1]
-        out[i, 0] = 2*atan2(x, w)
-        out[i, 1] = -1/2*pi
-        out[i, 2] = 0
+    for i in range(out.shape[0] // 3):
+        w = q[4*i + 0]
+        x = q[4*i + 1]
+        out[3*i + 0] = 2*atan2(x, w)
+        out[3*i + 1] = -1/2*pi
+        out[3*i + 2] = 0
     return out
 
 
 def gimbal_south_parallel(q, out):
     """(roll, −π/2, 0) at pitch = −90°. (q: (w, x, y, z); derivation 'quaternion-to-rpy')."""
-    for i in prange(out.shape[0]):
-        w = q[i, 0]
-        x = q[i, 1]
-        out[i, 0] = 2*atan2(x, w)
-        out[i, 1] = -1/2*pi
-        out[i, 2] = 0
+    for i in prange(out.shape[0] // 3):
+        w = q[4*i + 0]
+        x = q[4*i + 1]
+        out[3*i + 0] = 2*atan2(x, w)
+        out[3*i + 1] = -1/2*pi
+        out[3*i + 2] = 0
     return out
 
 
 def orthogonality_residual_serial(m, out):
     """mᵀm − I, row-major (zero for a rotation). (m: (m00, m01, …, m22), row-major; derivation 'matrix-to-quaternion')."""
-    for i in range(out.shape[0]):
-        m00 = m[i, 0]
-        m01 = m[i, 1]
-        m02 = m[i, 2]
-        m10 = m[i, 3]
-        m11 = m[i, 4]
-        m12 = m[i, 5]
-        m20 = m[i, 6]
-        m21 = m[i, 7]
-        m22 = m[i, 8]
+    for i in range(out.shape[0] // 9):
+        m00 = m[9*i + 0]
+        m01 = m[9*i + 1]
+        m02 = m[9*i + 2]
+        m10 = m[9*i + 3]
+        m11 = m[9*i + 4]
+        m12 = m[9*i + 5]
+        m20 = m[9*i + 6]
+        m21 = m[9*i + 7]
+        m22 = m[9*i + 8]
         tmp0 = m00*m01 + m10*m11 + m20*m21
         tmp1 = m00*m02 + m10*m12 + m20*m22
         tmp2 = m01*m02 + m11*m12 + m21*m22
-        out[i, 0] = m00*m00 + m10*m10 + m20*m20 - 1
-        out[i, 1] = tmp0
-        out[i, 2] = tmp1
-        out[i, 3] = tmp0
-        out[i, 4] = m01*m01 + m11*m11 + m21*m21 - 1
-        out[i, 5] = tmp2
-        out[i, 6] = tmp1
-        out[i, 7] = tmp2
-        out[i, 8] = m02*m02 + m12*m12 + m22*m22 - 1
+        out[9*i + 0] = m00*m00 + m10*m10 + m20*m20 - 1
+        out[9*i + 1] = tmp0
+        out[9*i + 2] = tmp1
+        out[9*i + 3] = tmp0
+        out[9*i + 4] = m01*m01 + m11*m11 + m21*m21 - 1
+        out[9*i + 5] = tmp2
+        out[9*i + 6] = tmp1
+        out[9*i + 7] = tmp2
+        out[9*i + 8] = m02*m02 + m12*m12 + m22*m22 - 1
     return out
 
 
 def orthogonality_residual_parallel(m, out):
     """mᵀm − I, row-major (zero for a rotation). (m: (m00, m01, …, m22), row-major; derivation 'matrix-to-quaternion')."""
-    for i in prange(out.shape[0]):
-        m00 = m[i, 0]
-        m01 = m[i, 1]
-        m02 = m[i, 2]
-        m10 = m[i, 3]
-        m11 = m[i, 4]
-        m12 = m[i, 5]
-        m20 = m[i, 6]
-        m21 = m[i, 7]
-        m22 = m[i, 8]
+    for i in prange(out.shape[0] // 9):
+        m00 = m[9*i + 0]
+        m01 = m[9*i + 1]
+        m02 = m[9*i + 2]
+        m10 = m[9*i + 3]
+        m11 = m[9*i + 4]
+        m12 = m[9*i + 5]
+        m20 = m[9*i + 6]
+        m21 = m[9*i + 7]
+        m22 = m[9*i + 8]
         tmp0 = m00*m01 + m10*m11 + m20*m21
         tmp1 = m00*m02 + m10*m12 + m20*m22
         tmp2 = m01*m02 + m11*m12 + m21*m22
-        out[i, 0] = m00*m00 + m10*m10 + m20*m20 - 1
-        out[i, 1] = tmp0
-        out[i, 2] = tmp1
-        out[i, 3] = tmp0
-        out[i, 4] = m01*m01 + m11*m11 + m21*m21 - 1
-        out[i, 5] = tmp2
-        out[i, 6] = tmp1
-        out[i, 7] = tmp2
-        out[i, 8] = m02*m02 + m12*m12 + m22*m22 - 1
+        out[9*i + 0] = m00*m00 + m10*m10 + m20*m20 - 1
+        out[9*i + 1] = tmp0
+        out[9*i + 2] = tmp1
+        out[9*i + 3] = tmp0
+        out[9*i + 4] = m01*m01 + m11*m11 + m21*m21 - 1
+        out[9*i + 5] = tmp2
+        out[9*i + 6] = tmp1
+        out[9*i + 7] = tmp2
+        out[9*i + 8] = m02*m02 + m12*m12 + m22*m22 - 1
     return out
 
 
 def determinant_serial(m, out):
     """det m. (m: (m00, m01, …, m22), row-major; derivation 'matrix-to-quaternion')."""
     for i in range(out.shape[0]):
-        m00 = m[i, 0]
-        m01 = m[i, 1]
-        m02 = m[i, 2]
-        m10 = m[i, 3]
-        m11 = m[i, 4]
-        m12 = m[i, 5]
-        m20 = m[i, 6]
-        m21 = m[i, 7]
-        m22 = m[i, 8]
+        m00 = m[9*i + 0]
+        m01 = m[9*i + 1]
+        m02 = m[9*i + 2]
+        m10 = m[9*i + 3]
+        m11 = m[9*i + 4]
+        m12 = m[9*i + 5]
+        m20 = m[9*i + 6]
+        m21 = m[9*i + 7]
+        m22 = m[9*i + 8]
         out[i] = m00*m11*m22 - m00*m12*m21 - m01*m10*m22 + m01*m12*m20 + m02*m10*m21 - m02*m11*m20
     return out
 
@@ -552,228 +552,228 @@ def determinant_serial(m, out):
 def determinant_parallel(m, out):
     """det m. (m: (m00, m01, …, m22), row-major; derivation 'matrix-to-quaternion')."""
     for i in prange(out.shape[0]):
-        m00 = m[i, 0]
-        m01 = m[i, 1]
-        m02 = m[i, 2]
-        m10 = m[i, 3]
-        m11 = m[i, 4]
-        m12 = m[i, 5]
-        m20 = m[i, 6]
-        m21 = m[i, 7]
-        m22 = m[i, 8]
+        m00 = m[9*i + 0]
+        m01 = m[9*i + 1]
+        m02 = m[9*i + 2]
+        m10 = m[9*i + 3]
+        m11 = m[9*i + 4]
+        m12 = m[9*i + 5]
+        m20 = m[9*i + 6]
+        m21 = m[9*i + 7]
+        m22 = m[9*i + 8]
         out[i] = m00*m11*m22 - m00*m12*m21 - m01*m10*m22 + m01*m12*m20 + m02*m10*m21 - m02*m11*m20
     return out
 
 
 def four_squares_serial(m, out):
     """(4w², 4x², 4y², 4z²) of the rotation m: Shepperd's branch is the largest. (m: (m00, m01, …, m22), row-major; derivation 'matrix-to-quaternion')."""
-    for i in range(out.shape[0]):
-        m00 = m[i, 0]
-        m11 = m[i, 4]
-        m22 = m[i, 8]
+    for i in range(out.shape[0] // 4):
+        m00 = m[9*i + 0]
+        m11 = m[9*i + 4]
+        m22 = m[9*i + 8]
         tmp0 = m00 + 1
         tmp1 = -m11
         tmp2 = -m22
         tmp3 = m00 - 1
-        out[i, 0] = m11 + m22 + tmp0
-        out[i, 1] = tmp0 + tmp1 + tmp2
-        out[i, 2] = -m22 - tmp1 - tmp3
-        out[i, 3] = -m11 - tmp2 - tmp3
+        out[4*i + 0] = m11 + m22 + tmp0
+        out[4*i + 1] = tmp0 + tmp1 + tmp2
+        out[4*i + 2] = -m22 - tmp1 - tmp3
+        out[4*i + 3] = -m11 - tmp2 - tmp3
     return out
 
 
 def four_squares_parallel(m, out):
     """(4w², 4x², 4y², 4z²) of the rotation m: Shepperd's branch is the largest. (m: (m00, m01, …, m22), row-major; derivation 'matrix-to-quaternion')."""
-    for i in prange(out.shape[0]):
-        m00 = m[i, 0]
-        m11 = m[i, 4]
-        m22 = m[i, 8]
+    for i in prange(out.shape[0] // 4):
+        m00 = m[9*i + 0]
+        m11 = m[9*i + 4]
+        m22 = m[9*i + 8]
         tmp0 = m00 + 1
         tmp1 = -m11
         tmp2 = -m22
         tmp3 = m00 - 1
-        out[i, 0] = m11 + m22 + tmp0
-        out[i, 1] = tmp0 + tmp1 + tmp2
-        out[i, 2] = -m22 - tmp1 - tmp3
-        out[i, 3] = -m11 - tmp2 - tmp3
+        out[4*i + 0] = m11 + m22 + tmp0
+        out[4*i + 1] = tmp0 + tmp1 + tmp2
+        out[4*i + 2] = -m22 - tmp1 - tmp3
+        out[4*i + 3] = -m11 - tmp2 - tmp3
     return out
 
 
 def from_matrix_w_serial(m, out):
     """Shepperd's branch where |w| is the largest component. (m: (m00, m01, …, m22), row-major; derivation 'matrix-to-quaternion')."""
-    for i in range(out.shape[0]):
-        m00 = m[i, 0]
-        m01 = m[i, 1]
-        m02 = m[i, 2]
-        m10 = m[i, 3]
-        m11 = m[i, 4]
-        m12 = m[i, 5]
-        m20 = m[i, 6]
-        m21 = m[i, 7]
-        m22 = m[i, 8]
+    for i in range(out.shape[0] // 4):
+        m00 = m[9*i + 0]
+        m01 = m[9*i + 1]
+        m02 = m[9*i + 2]
+        m10 = m[9*i + 3]
+        m11 = m[9*i + 4]
+        m12 = m[9*i + 5]
+        m20 = m[9*i + 6]
+        m21 = m[9*i + 7]
+        m22 = m[9*i + 8]
         tmp0 = sqrt(m00 + m11 + m22 + 1)
         tmp1 = (1/2)/tmp0
-        out[i, 0] = (1/2)*tmp0
-        out[i, 1] = -tmp1*(m12 - m21)
-        out[i, 2] = tmp1*(m02 - m20)
-        out[i, 3] = -tmp1*(m01 - m10)
+        out[4*i + 0] = (1/2)*tmp0
+        out[4*i + 1] = -tmp1*(m12 - m21)
+        out[4*i + 2] = tmp1*(m02 - m20)
+        out[4*i + 3] = -tmp1*(m01 - m10)
     return out
 
 
 def from_matrix_w_parallel(m, out):
     """Shepperd's branch where |w| is the largest component. (m: (m00, m01, …, m22), row-major; derivation 'matrix-to-quaternion')."""
-    for i in prange(out.shape[0]):
-        m00 = m[i, 0]
-        m01 = m[i, 1]
-        m02 = m[i, 2]
-        m10 = m[i, 3]
-        m11 = m[i, 4]
-        m12 = m[i, 5]
-        m20 = m[i, 6]
-        m21 = m[i, 7]
-        m22 = m[i, 8]
+    for i in prange(out.shape[0] // 4):
+        m00 = m[9*i + 0]
+        m01 = m[9*i + 1]
+        m02 = m[9*i + 2]
+        m10 = m[9*i + 3]
+        m11 = m[9*i + 4]
+        m12 = m[9*i + 5]
+        m20 = m[9*i + 6]
+        m21 = m[9*i + 7]
+        m22 = m[9*i + 8]
         tmp0 = sqrt(m00 + m11 + m22 + 1)
         tmp1 = (1/2)/tmp0
-        out[i, 0] = (1/2)*tmp0
-        out[i, 1] = -tmp1*(m12 - m21)
-        out[i, 2] = tmp1*(m02 - m20)
-        out[i, 3] = -tmp1*(m01 - m10)
+        out[4*i + 0] = (1/2)*tmp0
+        out[4*i + 1] = -tmp1*(m12 - m21)
+        out[4*i + 2] = tmp1*(m02 - m20)
+        out[4*i + 3] = -tmp1*(m01 - m10)
     return out
 
 
 def from_matrix_x_serial(m, out):
     """Shepperd's branch where |x| is the largest component. (m: (m00, m01, …, m22), row-major; derivation 'matrix-to-quaternion')."""
-    for i in range(out.shape[0]):
-        m00 = m[i, 0]
-        m01 = m[i, 1]
-        m02 = m[i, 2]
-        m10 = m[i, 3]
-        m11 = m[i, 4]
-        m12 = m[i, 5]
-        m20 = m[i, 6]
-        m21 = m[i, 7]
-        m22 = m[i, 8]
+    for i in range(out.shape[0] // 4):
+        m00 = m[9*i + 0]
+        m01 = m[9*i + 1]
+        m02 = m[9*i + 2]
+        m10 = m[9*i + 3]
+        m11 = m[9*i + 4]
+        m12 = m[9*i + 5]
+        m20 = m[9*i + 6]
+        m21 = m[9*i + 7]
+        m22 = m[9*i + 8]
         tmp0 = sqrt(m00 - m11 - m22 + 1)
         tmp1 = (1/2)/tmp0
-        out[i, 0] = -tmp1*(m12 - m21)
-        out[i, 1] = (1/2)*tmp0
-        out[i, 2] = tmp1*(m01 + m10)
-        out[i, 3] = tmp1*(m02 + m20)
+        out[4*i + 0] = -tmp1*(m12 - m21)
+        out[4*i + 1] = (1/2)*tmp0
+        out[4*i + 2] = tmp1*(m01 + m10)
+        out[4*i + 3] = tmp1*(m02 + m20)
     return out
 
 
 def from_matrix_x_parallel(m, out):
     """Shepperd's branch where |x| is the largest component. (m: (m00, m01, …, m22), row-major; derivation 'matrix-to-quaternion')."""
-    for i in prange(out.shape[0]):
-        m00 = m[i, 0]
-        m01 = m[i, 1]
-        m02 = m[i, 2]
-        m10 = m[i, 3]
-        m11 = m[i, 4]
-        m12 = m[i, 5]
-        m20 = m[i, 6]
-        m21 = m[i, 7]
-        m22 = m[i, 8]
+    for i in prange(out.shape[0] // 4):
+        m00 = m[9*i + 0]
+        m01 = m[9*i + 1]
+        m02 = m[9*i + 2]
+        m10 = m[9*i + 3]
+        m11 = m[9*i + 4]
+        m12 = m[9*i + 5]
+        m20 = m[9*i + 6]
+        m21 = m[9*i + 7]
+        m22 = m[9*i + 8]
         tmp0 = sqrt(m00 - m11 - m22 + 1)
         tmp1 = (1/2)/tmp0
-        out[i, 0] = -tmp1*(m12 - m21)
-        out[i, 1] = (1/2)*tmp0
-        out[i, 2] = tmp1*(m01 + m10)
-        out[i, 3] = tmp1*(m02 + m20)
+        out[4*i + 0] = -tmp1*(m12 - m21)
+        out[4*i + 1] = (1/2)*tmp0
+        out[4*i + 2] = tmp1*(m01 + m10)
+        out[4*i + 3] = tmp1*(m02 + m20)
     return out
 
 
 def from_matrix_y_serial(m, out):
     """Shepperd's branch where |y| is the largest component. (m: (m00, m01, …, m22), row-major; derivation 'matrix-to-quaternion')."""
-    for i in range(out.shape[0]):
-        m00 = m[i, 0]
-        m01 = m[i, 1]
-        m02 = m[i, 2]
-        m10 = m[i, 3]
-        m11 = m[i, 4]
-        m12 = m[i, 5]
-        m20 = m[i, 6]
-        m21 = m[i, 7]
-        m22 = m[i, 8]
+    for i in range(out.shape[0] // 4):
+        m00 = m[9*i + 0]
+        m01 = m[9*i + 1]
+        m02 = m[9*i + 2]
+        m10 = m[9*i + 3]
+        m11 = m[9*i + 4]
+        m12 = m[9*i + 5]
+        m20 = m[9*i + 6]
+        m21 = m[9*i + 7]
+        m22 = m[9*i + 8]
         tmp0 = sqrt(-m00 + m11 - m22 + 1)
         tmp1 = (1/2)/tmp0
-        out[i, 0] = tmp1*(m02 - m20)
-        out[i, 1] = tmp1*(m01 + m10)
-        out[i, 2] = (1/2)*tmp0
-        out[i, 3] = tmp1*(m12 + m21)
+        out[4*i + 0] = tmp1*(m02 - m20)
+        out[4*i + 1] = tmp1*(m01 + m10)
+        out[4*i + 2] = (1/2)*tmp0
+        out[4*i + 3] = tmp1*(m12 + m21)
     return out
 
 
 def from_matrix_y_parallel(m, out):
     """Shepperd's branch where |y| is the largest component. (m: (m00, m01, …, m22), row-major; derivation 'matrix-to-quaternion')."""
-    for i in prange(out.shape[0]):
-        m00 = m[i, 0]
-        m01 = m[i, 1]
-        m02 = m[i, 2]
-        m10 = m[i, 3]
-        m11 = m[i, 4]
-        m12 = m[i, 5]
-        m20 = m[i, 6]
-        m21 = m[i, 7]
-        m22 = m[i, 8]
+    for i in prange(out.shape[0] // 4):
+        m00 = m[9*i + 0]
+        m01 = m[9*i + 1]
+        m02 = m[9*i + 2]
+        m10 = m[9*i + 3]
+        m11 = m[9*i + 4]
+        m12 = m[9*i + 5]
+        m20 = m[9*i + 6]
+        m21 = m[9*i + 7]
+        m22 = m[9*i + 8]
         tmp0 = sqrt(-m00 + m11 - m22 + 1)
         tmp1 = (1/2)/tmp0
-        out[i, 0] = tmp1*(m02 - m20)
-        out[i, 1] = tmp1*(m01 + m10)
-        out[i, 2] = (1/2)*tmp0
-        out[i, 3] = tmp1*(m12 + m21)
+        out[4*i + 0] = tmp1*(m02 - m20)
+        out[4*i + 1] = tmp1*(m01 + m10)
+        out[4*i + 2] = (1/2)*tmp0
+        out[4*i + 3] = tmp1*(m12 + m21)
     return out
 
 
 def from_matrix_z_serial(m, out):
     """Shepperd's branch where |z| is the largest component. (m: (m00, m01, …, m22), row-major; derivation 'matrix-to-quaternion')."""
-    for i in range(out.shape[0]):
-        m00 = m[i, 0]
-        m01 = m[i, 1]
-        m02 = m[i, 2]
-        m10 = m[i, 3]
-        m11 = m[i, 4]
-        m12 = m[i, 5]
-        m20 = m[i, 6]
-        m21 = m[i, 7]
-        m22 = m[i, 8]
+    for i in range(out.shape[0] // 4):
+        m00 = m[9*i + 0]
+        m01 = m[9*i + 1]
+        m02 = m[9*i + 2]
+        m10 = m[9*i + 3]
+        m11 = m[9*i + 4]
+        m12 = m[9*i + 5]
+        m20 = m[9*i + 6]
+        m21 = m[9*i + 7]
+        m22 = m[9*i + 8]
         tmp0 = sqrt(-m00 - m11 + m22 + 1)
         tmp1 = (1/2)/tmp0
-        out[i, 0] = -tmp1*(m01 - m10)
-        out[i, 1] = tmp1*(m02 + m20)
-        out[i, 2] = tmp1*(m12 + m21)
-        out[i, 3] = (1/2)*tmp0
+        out[4*i + 0] = -tmp1*(m01 - m10)
+        out[4*i + 1] = tmp1*(m02 + m20)
+        out[4*i + 2] = tmp1*(m12 + m21)
+        out[4*i + 3] = (1/2)*tmp0
     return out
 
 
 def from_matrix_z_parallel(m, out):
     """Shepperd's branch where |z| is the largest component. (m: (m00, m01, …, m22), row-major; derivation 'matrix-to-quaternion')."""
-    for i in prange(out.shape[0]):
-        m00 = m[i, 0]
-        m01 = m[i, 1]
-        m02 = m[i, 2]
-        m10 = m[i, 3]
-        m11 = m[i, 4]
-        m12 = m[i, 5]
-        m20 = m[i, 6]
-        m21 = m[i, 7]
-        m22 = m[i, 8]
+    for i in prange(out.shape[0] // 4):
+        m00 = m[9*i + 0]
+        m01 = m[9*i + 1]
+        m02 = m[9*i + 2]
+        m10 = m[9*i + 3]
+        m11 = m[9*i + 4]
+        m12 = m[9*i + 5]
+        m20 = m[9*i + 6]
+        m21 = m[9*i + 7]
+        m22 = m[9*i + 8]
         tmp0 = sqrt(-m00 - m11 + m22 + 1)
         tmp1 = (1/2)/tmp0
-        out[i, 0] = -tmp1*(m01 - m10)
-        out[i, 1] = tmp1*(m02 + m20)
-        out[i, 2] = tmp1*(m12 + m21)
-        out[i, 3] = (1/2)*tmp0
+        out[4*i + 0] = -tmp1*(m01 - m10)
+        out[4*i + 1] = tmp1*(m02 + m20)
+        out[4*i + 2] = tmp1*(m12 + m21)
+        out[4*i + 3] = (1/2)*tmp0
     return out
 
 
 def rotation_angle_serial(q, out):
     """2 atan2(‖v‖, w), in [0, 2π]. (q: (w, x, y, z); derivation 'axis-angle-from-quaternion')."""
     for i in range(out.shape[0]):
-        w = q[i, 0]
-        x = q[i, 1]
-        y = q[i, 2]
-        z = q[i, 3]
+        w = q[4*i + 0]
+        x = q[4*i + 1]
+        y = q[4*i + 2]
+        z = q[4*i + 3]
         out[i] = 2*atan2(sqrt(x*x + y*y + z*z), w)
     return out
 
@@ -781,51 +781,51 @@ def rotation_angle_serial(q, out):
 def rotation_angle_parallel(q, out):
     """2 atan2(‖v‖, w), in [0, 2π]. (q: (w, x, y, z); derivation 'axis-angle-from-quaternion')."""
     for i in prange(out.shape[0]):
-        w = q[i, 0]
-        x = q[i, 1]
-        y = q[i, 2]
-        z = q[i, 3]
+        w = q[4*i + 0]
+        x = q[4*i + 1]
+        y = q[4*i + 2]
+        z = q[4*i + 3]
         out[i] = 2*atan2(sqrt(x*x + y*y + z*z), w)
     return out
 
 
 def rotation_axis_serial(q, out):
     """v/‖v‖ (v ≠ 0). (q: (w, x, y, z); derivation 'axis-angle-from-quaternion')."""
-    for i in range(out.shape[0]):
-        x = q[i, 1]
-        y = q[i, 2]
-        z = q[i, 3]
+    for i in range(out.shape[0] // 3):
+        x = q[4*i + 1]
+        y = q[4*i + 2]
+        z = q[4*i + 3]
         tmp0 = 1/sqrt(x*x + y*y + z*z)
-        out[i, 0] = tmp0*x
-        out[i, 1] = tmp0*y
-        out[i, 2] = tmp0*z
+        out[3*i + 0] = tmp0*x
+        out[3*i + 1] = tmp0*y
+        out[3*i + 2] = tmp0*z
     return out
 
 
 def rotation_axis_parallel(q, out):
     """v/‖v‖ (v ≠ 0). (q: (w, x, y, z); derivation 'axis-angle-from-quaternion')."""
-    for i in prange(out.shape[0]):
-        x = q[i, 1]
-        y = q[i, 2]
-        z = q[i, 3]
+    for i in prange(out.shape[0] // 3):
+        x = q[4*i + 1]
+        y = q[4*i + 2]
+        z = q[4*i + 3]
         tmp0 = 1/sqrt(x*x + y*y + z*z)
-        out[i, 0] = tmp0*x
-        out[i, 1] = tmp0*y
-        out[i, 2] = tmp0*z
+        out[3*i + 0] = tmp0*x
+        out[3*i + 1] = tmp0*y
+        out[3*i + 2] = tmp0*z
     return out
 
 
 def dot_serial(q0, q1, out):
     """q0 · q1. (q0: (w, x, y, z); q1: (w, x, y, z); derivation 'slerp')."""
     for i in range(out.shape[0]):
-        w0 = q0[i, 0]
-        x0 = q0[i, 1]
-        y0 = q0[i, 2]
-        z0 = q0[i, 3]
-        w1 = q1[i, 0]
-        x1 = q1[i, 1]
-        y1 = q1[i, 2]
-        z1 = q1[i, 3]
+        w0 = q0[4*i + 0]
+        x0 = q0[4*i + 1]
+        y0 = q0[4*i + 2]
+        z0 = q0[4*i + 3]
+        w1 = q1[4*i + 0]
+        x1 = q1[4*i + 1]
+        y1 = q1[4*i + 2]
+        z1 = q1[4*i + 3]
         out[i] = w0*w1 + x0*x1 + y0*y1 + z0*z1
     return out
 
@@ -833,14 +833,14 @@ def dot_serial(q0, q1, out):
 def dot_parallel(q0, q1, out):
     """q0 · q1. (q0: (w, x, y, z); q1: (w, x, y, z); derivation 'slerp')."""
     for i in prange(out.shape[0]):
-        w0 = q0[i, 0]
-        x0 = q0[i, 1]
-        y0 = q0[i, 2]
-        z0 = q0[i, 3]
-        w1 = q1[i, 0]
-        x1 = q1[i, 1]
-        y1 = q1[i, 2]
-        z1 = q1[i, 3]
+        w0 = q0[4*i + 0]
+        x0 = q0[4*i + 1]
+        y0 = q0[4*i + 2]
+        z0 = q0[4*i + 3]
+        w1 = q1[4*i + 0]
+        x1 = q1[4*i + 1]
+        y1 = q1[4*i + 2]
+        z1 = q1[4*i + 3]
         out[i] = w0*w1 + x0*x1 + y0*y1 + z0*z1
     return out
 
@@ -848,14 +848,14 @@ def dot_parallel(q0, q1, out):
 def slerp_angle_serial(q0, q1, out):
     """Ω = acos(q0 · q1), unit q0, q1. (q0: (w, x, y, z); q1: (w, x, y, z); derivation 'slerp')."""
     for i in range(out.shape[0]):
-        w0 = q0[i, 0]
-        x0 = q0[i, 1]
-        y0 = q0[i, 2]
-        z0 = q0[i, 3]
-        w1 = q1[i, 0]
-        x1 = q1[i, 1]
-        y1 = q1[i, 2]
-        z1 = q1[i, 3]
+        w0 = q0[4*i + 0]
+        x0 = q0[4*i + 1]
+        y0 = q0[4*i + 2]
+        z0 = q0[4*i + 3]
+        w1 = q1[4*i + 0]
+        x1 = q1[4*i + 1]
+        y1 = q1[4*i + 2]
+        z1 = q1[4*i + 3]
         out[i] = 2*atan2(sqrt((w0 - w1)*(w0 - w1) + (x0 - x1)*(x0 - x1) + (y0 - y1)*(y0 - y1) + (z0 - z1)*(z0 - z1)), sqrt((w0 + w1)*(w0 + w1) + (x0 + x1)*(x0 + x1) + (y0 + y1)*(y0 + y1) + (z0 + z1)*(z0 + z1)))
     return out
 
@@ -863,97 +863,97 @@ def slerp_angle_serial(q0, q1, out):
 def slerp_angle_parallel(q0, q1, out):
     """Ω = acos(q0 · q1), unit q0, q1. (q0: (w, x, y, z); q1: (w, x, y, z); derivation 'slerp')."""
     for i in prange(out.shape[0]):
-        w0 = q0[i, 0]
-        x0 = q0[i, 1]
-        y0 = q0[i, 2]
-        z0 = q0[i, 3]
-        w1 = q1[i, 0]
-        x1 = q1[i, 1]
-        y1 = q1[i, 2]
-        z1 = q1[i, 3]
+        w0 = q0[4*i + 0]
+        x0 = q0[4*i + 1]
+        y0 = q0[4*i + 2]
+        z0 = q0[4*i + 3]
+        w1 = q1[4*i + 0]
+        x1 = q1[4*i + 1]
+        y1 = q1[4*i + 2]
+        z1 = q1[4*i + 3]
         out[i] = 2*atan2(sqrt((w0 - w1)*(w0 - w1) + (x0 - x1)*(x0 - x1) + (y0 - y1)*(y0 - y1) + (z0 - z1)*(z0 - z1)), sqrt((w0 + w1)*(w0 + w1) + (x0 + x1)*(x0 + x1) + (y0 + y1)*(y0 + y1) + (z0 + z1)*(z0 + z1)))
     return out
 
 
 def slerp_formula_serial(q0, q1, fraction, omega, out):
     """(sin((1−t)Ω) q0 + sin(tΩ) q1)/sin Ω (Ω ≠ 0). (q0: (w, x, y, z); q1: (w, x, y, z); fraction: t in [0, 1]; omega: angle, radians; derivation 'slerp')."""
-    for i in range(out.shape[0]):
-        w0 = q0[i, 0]
-        x0 = q0[i, 1]
-        y0 = q0[i, 2]
-        z0 = q0[i, 3]
-        w1 = q1[i, 0]
-        x1 = q1[i, 1]
-        y1 = q1[i, 2]
-        z1 = q1[i, 3]
+    for i in range(out.shape[0] // 4):
+        w0 = q0[4*i + 0]
+        x0 = q0[4*i + 1]
+        y0 = q0[4*i + 2]
+        z0 = q0[4*i + 3]
+        w1 = q1[4*i + 0]
+        x1 = q1[4*i + 1]
+        y1 = q1[4*i + 2]
+        z1 = q1[4*i + 3]
         t = fraction[i]
         Omega = omega[i]
         tmp0 = 1/sin(Omega)
         tmp1 = sin(Omega*t)
         tmp2 = sin(Omega*(t - 1))
-        out[i, 0] = -tmp0*(-tmp1*w1 + tmp2*w0)
-        out[i, 1] = -tmp0*(-tmp1*x1 + tmp2*x0)
-        out[i, 2] = -tmp0*(-tmp1*y1 + tmp2*y0)
-        out[i, 3] = -tmp0*(-tmp1*z1 + tmp2*z0)
+        out[4*i + 0] = -tmp0*(-tmp1*w1 + tmp2*w0)
+        out[4*i + 1] = -tmp0*(-tmp1*x1 + tmp2*x0)
+        out[4*i + 2] = -tmp0*(-tmp1*y1 + tmp2*y0)
+        out[4*i + 3] = -tmp0*(-tmp1*z1 + tmp2*z0)
     return out
 
 
 def slerp_formula_parallel(q0, q1, fraction, omega, out):
     """(sin((1−t)Ω) q0 + sin(tΩ) q1)/sin Ω (Ω ≠ 0). (q0: (w, x, y, z); q1: (w, x, y, z); fraction: t in [0, 1]; omega: angle, radians; derivation 'slerp')."""
-    for i in prange(out.shape[0]):
-        w0 = q0[i, 0]
-        x0 = q0[i, 1]
-        y0 = q0[i, 2]
-        z0 = q0[i, 3]
-        w1 = q1[i, 0]
-        x1 = q1[i, 1]
-        y1 = q1[i, 2]
-        z1 = q1[i, 3]
+    for i in prange(out.shape[0] // 4):
+        w0 = q0[4*i + 0]
+        x0 = q0[4*i + 1]
+        y0 = q0[4*i + 2]
+        z0 = q0[4*i + 3]
+        w1 = q1[4*i + 0]
+        x1 = q1[4*i + 1]
+        y1 = q1[4*i + 2]
+        z1 = q1[4*i + 3]
         t = fraction[i]
         Omega = omega[i]
         tmp0 = 1/sin(Omega)
         tmp1 = sin(Omega*t)
         tmp2 = sin(Omega*(t - 1))
-        out[i, 0] = -tmp0*(-tmp1*w1 + tmp2*w0)
-        out[i, 1] = -tmp0*(-tmp1*x1 + tmp2*x0)
-        out[i, 2] = -tmp0*(-tmp1*y1 + tmp2*y0)
-        out[i, 3] = -tmp0*(-tmp1*z1 + tmp2*z0)
+        out[4*i + 0] = -tmp0*(-tmp1*w1 + tmp2*w0)
+        out[4*i + 1] = -tmp0*(-tmp1*x1 + tmp2*x0)
+        out[4*i + 2] = -tmp0*(-tmp1*y1 + tmp2*y0)
+        out[4*i + 3] = -tmp0*(-tmp1*z1 + tmp2*z0)
     return out
 
 
 def slerp_small_angle_serial(q0, q1, fraction, out):
     """The Ω → 0 limit of the slerp formula: (1 − t) q0 + t q1. (q0: (w, x, y, z); q1: (w, x, y, z); fraction: t in [0, 1]; derivation 'slerp')."""
-    for i in range(out.shape[0]):
-        w0 = q0[i, 0]
-        x0 = q0[i, 1]
-        y0 = q0[i, 2]
-        z0 = q0[i, 3]
-        w1 = q1[i, 0]
-        x1 = q1[i, 1]
-        y1 = q1[i, 2]
-        z1 = q1[i, 3]
+    for i in range(out.shape[0] // 4):
+        w0 = q0[4*i + 0]
+        x0 = q0[4*i + 1]
+        y0 = q0[4*i + 2]
+        z0 = q0[4*i + 3]
+        w1 = q1[4*i + 0]
+        x1 = q1[4*i + 1]
+        y1 = q1[4*i + 2]
+        z1 = q1[4*i + 3]
         t = fraction[i]
-        out[i, 0] = -t*w0 + t*w1 + w0
-        out[i, 1] = -t*x0 + t*x1 + x0
-        out[i, 2] = -t*y0 + t*y1 + y0
-        out[i, 3] = -t*z0 + t*z1 + z0
+        out[4*i + 0] = -t*w0 + t*w1 + w0
+        out[4*i + 1] = -t*x0 + t*x1 + x0
+        out[4*i + 2] = -t*y0 + t*y1 + y0
+        out[4*i + 3] = -t*z0 + t*z1 + z0
     return out
 
 
 def slerp_small_angle_parallel(q0, q1, fraction, out):
     """The Ω → 0 limit of the slerp formula: (1 − t) q0 + t q1. (q0: (w, x, y, z); q1: (w, x, y, z); fraction: t in [0, 1]; derivation 'slerp')."""
-    for i in prange(out.shape[0]):
-        w0 = q0[i, 0]
-        x0 = q0[i, 1]
-        y0 = q0[i, 2]
-        z0 = q0[i, 3]
-        w1 = q1[i, 0]
-        x1 = q1[i, 1]
-        y1 = q1[i, 2]
-        z1 = q1[i, 3]
+    for i in prange(out.shape[0] // 4):
+        w0 = q0[4*i + 0]
+        x0 = q0[4*i + 1]
+        y0 = q0[4*i + 2]
+        z0 = q0[4*i + 3]
+        w1 = q1[4*i + 0]
+        x1 = q1[4*i + 1]
+        y1 = q1[4*i + 2]
+        z1 = q1[4*i + 3]
         t = fraction[i]
-        out[i, 0] = -t*w0 + t*w1 + w0
-        out[i, 1] = -t*x0 + t*x1 + x0
-        out[i, 2] = -t*y0 + t*y1 + y0
-        out[i, 3] = -t*z0 + t*z1 + z0
+        out[4*i + 0] = -t*w0 + t*w1 + w0
+        out[4*i + 1] = -t*x0 + t*x1 + x0
+        out[4*i + 2] = -t*y0 + t*y1 + y0
+        out[4*i + 3] = -t*z0 + t*z1 + z0
     return out

@@ -1,8 +1,8 @@
 """The body shared by the two array targets (NumPy and Numba): read components, write ``out``.
 
 Both targets print the same kernel; they differ only in how one component is indexed
-(``p[..., 0]`` for NumPy broadcasting, ``p[i, 0]`` inside a Numba loop) and in which
-printer turns an expression into source.
+(``p[..., 0]`` for NumPy broadcasting, ``p[4*i + 0]`` inside a Numba loop over flat
+rows) and in which printer turns an expression into source.
 """
 
 from __future__ import annotations
@@ -10,29 +10,40 @@ from __future__ import annotations
 from ._kernel import Kernel
 
 
+def _element(name: str, index: str, size: int, position: int) -> str:
+    """How component ``position`` of a ``size``-component argument is read or written."""
+    if index == "...":
+        return name if not size else f"{name}[..., {position}]"
+    return f"{name}[{index}]" if not size else f"{name}[{size}*{index} + {position}]"
+
+
 def array_body(kernel: Kernel, printer, index: str) -> list[str]:
     """Lines that load the used components, compute the temporaries and store the outputs.
 
-    ``index`` is the leading index expression: ``"..."`` or ``"i"``.
+    ``index`` is ``"..."`` (NumPy: components on the last axis) or ``"i"`` (Numba: flat
+    C-contiguous rows, component k of row i at ``size*i + k`` with a literal ``size``,
+    which lets LLVM vectorise the loop).
     """
     used = kernel.used_symbols()
     lines = []
     for argument in kernel.spec.arguments:
         for position, symbol in enumerate(argument.symbols):
-            if symbol not in used:
-                continue
-            element = f"{index}" if argument.scalar else f"{index}, {position}"
-            source = argument.name if argument.scalar and index == "..." else f"{argument.name}[{element}]"
-            lines.append(f"{symbol.name} = {source}")
+            if symbol in used:
+                lines.append(f"{symbol.name} = {_element(argument.name, index, argument.size, position)}")
     lines += [f"{t.name} = {printer.doprint(e)}" for t, e in kernel.temporaries]
-    if kernel.spec.output_size == 0:
-        lines.append(f"out[{index}] = {printer.doprint(kernel.outputs[0])}")
-    else:
-        lines += [
-            f"out[{index}, {position}] = {printer.doprint(e)}"
-            for position, e in enumerate(kernel.outputs)
-        ]
+    size = kernel.spec.output_size
+    target = "out[...]" if index == "..." and not size else None  # assign into, not rebind
+    lines += [
+        f"{target or _element('out', index, size, position)} = {printer.doprint(e)}"
+        for position, e in enumerate(kernel.outputs)
+    ]
     return lines
+
+
+def rows(kernel: Kernel) -> str:
+    """The number of rows, read off the flat ``out`` of a Numba kernel."""
+    size = kernel.spec.output_size
+    return f"out.shape[0] // {size}" if size else "out.shape[0]"
 
 
 def signature(kernel: Kernel) -> str:

@@ -38,8 +38,11 @@ def call(target: str, namespace, kernel: Kernel, points: list[np.ndarray]) -> np
     n = len(points[0])
     if target == "numpy":
         return np.asarray(lookup[kernel.name](*points, _output(kernel, n)))
-    if target == "numba":
-        return np.asarray(lookup[f"{kernel.name}_serial"](*points, _output(kernel, n)))
+    if target == "numba":  # flat C-contiguous rows
+        out = _output(kernel, n)
+        flat = [np.ascontiguousarray(p).reshape(-1) for p in points]
+        lookup[f"{kernel.name}_serial"](*flat, out.reshape(-1))
+        return out
     if target != "python":
         raise ValueError(f"call(): target must be python, numpy or numba; got {target!r}")
     function = lookup[kernel.name]

@@ -1,16 +1,18 @@
 """Numba target: fused loops over rows, one serial and one ``prange`` version per function.
 
-``multiply_serial(p, q, out)`` takes 2-D arrays ``(n, 4)`` (scalars as ``(n,)``) and
-fills ``out`` row by row, so each element is read once and written once. The file
-holds plain Python; ``quatlearn._backend`` compiles it with ``numba.njit`` on first
-use (``cache=True``), and tests may run it uncompiled.
+``multiply_serial(p, q, out)`` takes flat C-contiguous arrays (``(n, 4)`` raveled to
+``(4n,)``, scalars as ``(n,)``) and fills ``out`` row by row, so each element is read
+once and written once. Indexing with a literal stride (``p[4*i + 1]``) rather than
+``p[i, 1]`` lets LLVM vectorise the loop. The file holds plain Python;
+``quatlearn._backend`` compiles it with ``numba.njit`` on first use (``cache=True``), and
+tests may run it uncompiled.
 """
 
 from __future__ import annotations
 
 from sympy.printing.pycode import PythonCodePrinter
 
-from ._arrays import array_body, docstring, import_lines, signature
+from ._arrays import array_body, docstring, import_lines, rows, signature
 from ._header import header
 from ._kernel import Kernel, kernels
 from ._printing import SquaresAsProducts
@@ -31,7 +33,7 @@ def emit_function(kernel: Kernel, printer: LoopPrinter, variant: str) -> str:
     return (
         f"def {kernel.name}_{variant}({signature(kernel)}):\n"
         f"    {docstring(kernel)}\n"
-        f"    for i in {LOOPS[variant]}(out.shape[0]):\n{body}\n    return out\n"
+        f"    for i in {LOOPS[variant]}({rows(kernel)}):\n{body}\n    return out\n"
     )
 
 

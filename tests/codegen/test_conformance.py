@@ -170,7 +170,8 @@ def test_target_matches_derivation(name, target, request):
         actual = call("numba", compiled, kernel, points)
         parallel = _backend.numba_kernel(name, parallel=True)
         out = np.empty_like(actual)
-        assert_agree(parallel(*points, out), expected)
+        parallel(*(p.reshape(-1) for p in points), out.reshape(-1))
+        assert_agree(out, expected)
     else:
         actual = _call_c(request.getfixturevalue("c_library"), kernel, points)
     assert_agree(actual, expected)
