@@ -30,26 +30,8 @@ Conventions, as in tf (``tf/include/tf/LinearMath/`` and ``transform_datatypes.h
 
 from __future__ import annotations
 
-from ._datatypes import (
-    QUATERNION_TOLERANCE,
-    createIdentityQuaternion,
-    createQuaternionFromRPY,
-    createQuaternionFromYaw,
-    createQuaternionMsgFromRollPitchYaw,
-    createQuaternionMsgFromRPY,
-    createQuaternionMsgFromYaw,
-    getYaw,
-    pointMsgToTF,
-    pointTFToMsg,
-    poseMsgToTF,
-    poseTFToMsg,
-    quaternionMsgToTF,
-    quaternionTFToMsg,
-    transformMsgToTF,
-    transformTFToMsg,
-    vector3MsgToTF,
-    vector3TFToMsg,
-)
+from . import _datatypes
+from ._datatypes import *  # noqa: F403  (tf's free functions, listed in _datatypes.__all__)
 from ._linearmath import Matrix3x3, Quaternion, Transform, Vector3, quatRotate
 
 #: tf's aliases (``tf::Point`` is a Vector3, ``tf::Pose`` a Transform)
@@ -64,22 +46,5 @@ __all__ = [
     "Point",
     "Pose",
     "quatRotate",
-    "QUATERNION_TOLERANCE",
-    "createQuaternionFromYaw",
-    "createQuaternionFromRPY",
-    "createIdentityQuaternion",
-    "createQuaternionMsgFromYaw",
-    "createQuaternionMsgFromRollPitchYaw",
-    "createQuaternionMsgFromRPY",
-    "getYaw",
-    "quaternionMsgToTF",
-    "quaternionTFToMsg",
-    "pointMsgToTF",
-    "pointTFToMsg",
-    "vector3MsgToTF",
-    "vector3TFToMsg",
-    "poseMsgToTF",
-    "poseTFToMsg",
-    "transformMsgToTF",
-    "transformTFToMsg",
+    *_datatypes.__all__,
 ]
