@@ -39,6 +39,7 @@
 #   derivation 'slerp' -> slerp_angle
 #   derivation 'slerp' -> slerp_formula
 #   derivation 'slerp' -> slerp_small_angle
+#   derivation 'uniform-rotation' -> random_quaternion_xyzw
 # Generated from the derivations above - do not edit; run `quatlearn codegen`.
 """Scalar quaternion formulas (w, x, y, z) on plain floats; see quatlearn.scalar."""
 
@@ -675,3 +676,21 @@ def tf_locked_up(m):
         )
     except (TypeError, ValueError, ZeroDivisionError) as error:
         raise scalar_error("tf_locked_up", error, m=m) from None
+
+
+def random_quaternion_xyzw(u0, u1, u2):
+    """Shoemake's uniformly random unit quaternion, (x, y, z, w). (u0: uniform in [0, 1]; u1: uniform in [0, 1]; u2: uniform in [0, 1]; derivation 'uniform-rotation')."""
+    try:
+        tmp0 = 2*pi
+        tmp1 = tmp0*u1
+        tmp2 = sqrt(1 - u0)
+        tmp3 = sqrt(u0)
+        tmp4 = tmp0*u2
+        return (
+            tmp2*sin(tmp1),
+            tmp2*cos(tmp1),
+            tmp3*sin(tmp4),
+            tmp3*cos(tmp4),
+        )
+    except (TypeError, ValueError, ZeroDivisionError) as error:
+        raise scalar_error("random_quaternion_xyzw", error, u0=u0, u1=u1, u2=u2) from None

@@ -39,6 +39,7 @@
 #   derivation 'slerp' -> slerp_angle
 #   derivation 'slerp' -> slerp_formula
 #   derivation 'slerp' -> slerp_small_angle
+#   derivation 'uniform-rotation' -> random_quaternion_xyzw
 # Generated from the derivations above - do not edit; run `quatlearn codegen`.
 """name -> ((argument, components (0 = scalar)), ...), output shape)."""
 

@@ -31,7 +31,7 @@ def _unpack(kernel: Kernel) -> list[str]:
     for argument in kernel.spec.arguments:
         names = [s.name if s in used else "_" for s in argument.symbols]
         if argument.scalar:
-            if names[0] != "_":
+            if names[0] not in ("_", argument.name):
                 lines.append(f"{names[0]} = {argument.name}")
         elif len(names) == 9:
             rows = ", ".join("(" + ", ".join(names[3 * r : 3 * r + 3]) + ")" for r in range(3))

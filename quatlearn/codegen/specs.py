@@ -176,6 +176,12 @@ def specs() -> tuple[FunctionSpec, ...]:
             "The Ω → 0 limit of the slerp formula: (1 − t) q0 + t q1.",
         ),
         *_euler_specs(matrix),
+        FunctionSpec(
+            "random_quaternion_xyzw", "uniform-rotation", "quaternion_xyzw",
+            tuple(_scalar(n, sp.Symbol(n, real=True), "uniform in [0, 1]") for n in ("u0", "u1", "u2")),
+            "Shoemake's uniformly random unit quaternion, (x, y, z, w).",
+            targets=("python",),
+        ),
     )
 
 

@@ -39,6 +39,7 @@ _REGISTRY: dict[str, tuple[str, str]] = {
     "normalize": ("beyond", "derive_normalize"),
     "axis-angle-from-quaternion": ("beyond", "derive_axis_angle_from_quaternion"),
     "slerp": ("beyond", "derive_slerp"),
+    "uniform-rotation": ("beyond", "derive_uniform_rotation"),
 }
 
 

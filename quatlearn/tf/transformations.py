@@ -270,7 +270,4 @@ def random_quaternion(rand=None) -> np.ndarray:
     values = [_number(r, where, "rand") for r in rand]
     if len(values) != 3 or not all(0.0 <= r <= 1.0 for r in values):
         raise ValueError(f"{where}: rand must be three numbers in [0, 1]; got {rand!r}")
-    # Shoemake's sampling: two uniform angles, the radius split by a uniform variable.
-    r1, r2 = math.sqrt(1.0 - values[0]), math.sqrt(values[0])
-    t1, t2 = 2.0 * math.pi * values[1], 2.0 * math.pi * values[2]
-    return np.array((math.sin(t1) * r1, math.cos(t1) * r1, math.sin(t2) * r2, math.cos(t2) * r2))
+    return np.array(generated.random_quaternion_xyzw(*values))

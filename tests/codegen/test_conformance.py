@@ -44,7 +44,7 @@ def points_for(kernel, rng: np.random.Generator) -> list[np.ndarray]:
             points.append(np.array([oracle(*row) for row in q], dtype=float))
         elif argument.scalar and argument.name == "omega":
             points.append(rng.uniform(0.1, 3.0, POINTS))
-        elif argument.scalar and argument.name == "fraction":
+        elif argument.scalar and argument.name in ("fraction", "u0", "u1", "u2"):
             points.append(rng.uniform(0.0, 1.0, POINTS))
         elif argument.scalar:
             points.append(rng.uniform(-np.pi, np.pi, POINTS))
