@@ -85,3 +85,23 @@ def test_bad_arguments_exit_2(arguments):
     with pytest.raises(SystemExit) as exit_:
         main(arguments)
     assert exit_.value.code == 2
+
+
+def test_codegen_check_needs_only_the_derivation_dependencies():
+    """CI and the pre-stop hook run `codegen --check` where rich (other verbs') may be absent."""
+    code = (
+        "import sys; sys.modules['rich'] = None  # importing rich now fails\n"
+        "from quatlearn.cli import main; sys.exit(main(['codegen', '--check']))"
+    )
+    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300)
+    assert result.returncode == 0, result.stderr
+    assert "matches the derivations" in result.stdout
+
+
+def test_help_lists_every_verb(capsys):
+    from quatlearn.cli import VERBS
+
+    with pytest.raises(SystemExit):
+        main(["--help"])
+    printed = capsys.readouterr().out
+    assert all(verb in printed for verb in VERBS)

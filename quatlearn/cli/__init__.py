@@ -13,25 +13,24 @@ from importlib import import_module
 VERBS = ["tour", "derive", "codegen", "msg", "check", "grade", "exercise", "autograder"]
 
 
-def build_parser() -> argparse.ArgumentParser:
+def build_parser(verbs: list[str] = VERBS) -> argparse.ArgumentParser:
+    """The parser with the sub-parsers of ``verbs`` (importing only those verb modules)."""
     parser = argparse.ArgumentParser(
         prog="quatlearn", description="Quaternions derived from the slides, verified, taught."
     )
     subparsers = parser.add_subparsers(dest="verb", metavar="VERB")
-    for verb in VERBS:
-        try:
-            module = import_module(f"{__name__}.{verb}")
-        except ModuleNotFoundError as missing:
-            if missing.name != f"{__name__}.{verb}":
-                raise
-            continue
-        module.register(subparsers)
+    for verb in verbs:
+        import_module(f"{__name__}.{verb}").register(subparsers)
     return parser
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = build_parser()
-    args = parser.parse_args(argv)
+    arguments = sys.argv[1:] if argv is None else argv
+    # Import only the verb that runs: `quatlearn codegen --check` (what CI and hooks call)
+    # must not need what other verbs import. Help and unknown verbs get the full parser.
+    chosen = arguments[0] if arguments and arguments[0] in VERBS else None
+    parser = build_parser([chosen] if chosen else VERBS)
+    args = parser.parse_args(arguments)
     if not getattr(args, "func", None):
         parser.print_help(sys.stderr)
         return 2

@@ -3,15 +3,15 @@
 Regenerates ``quatlearn/_generated/`` from the derivations; ``--check`` compares in memory,
 prints a unified diff and exits 1 on drift; ``--target c --out DIR`` writes ``quatlearn.h``
 (or another target's files) for your own project; ``--report`` prints operation counts.
+Plain text except the ``--report`` table: CI and hooks run ``--check`` where only the
+derivation dependencies (sympy) are needed.
 """
 
 from __future__ import annotations
 
 import argparse
+import sys
 from pathlib import Path
-
-from rich.console import Console
-from rich.table import Table
 
 from .. import codegen
 from ..codegen._kernel import kernels, operation_report
@@ -26,7 +26,10 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.set_defaults(func=run)
 
 
-def _report(console: Console) -> None:
+def _report() -> None:
+    from rich.console import Console
+    from rich.table import Table
+
     table = Table(title="operations per function: before CSE → after CSE")
     for column in ("function", "derivation", "multiplications", "additions", "calls"):
         table.add_column(column, justify="left" if column in ("function", "derivation") else "right")
@@ -38,30 +41,29 @@ def _report(console: Console) -> None:
             f"{before.additions} → {after.additions}",
             f"{before.calls} → {after.calls}",
         )
-    console.print(table)
+    Console(soft_wrap=True).print(table)
 
 
 def run(args: argparse.Namespace) -> int:
-    console = Console(soft_wrap=True)
     if args.report:
-        _report(console)
+        _report()
         return 0
     if args.check:
         if args.target or args.out:
-            Console(stderr=True).print("[red]error:[/] --check compares the committed files; drop --target/--out")
+            print("error: --check compares the committed files; drop --target/--out", file=sys.stderr)
             return 2
         drifts = codegen.check()
         for drift in drifts:
-            console.print(drift.diff, markup=False, highlight=False)
+            print(drift.diff)
         if drifts:
             names = ", ".join(d.filename for d in drifts)
-            console.print(f"[red]✗ generated code drifted from the derivations:[/] {names}\n"
-                          "  fix: run `quatlearn codegen` and commit quatlearn/_generated/")
+            print(f"✗ generated code drifted from the derivations: {names}\n"
+                  "  fix: run `quatlearn codegen` and commit quatlearn/_generated/")
             return 1
-        console.print("[green]✓ quatlearn/_generated/ matches the derivations[/]")
+        print("✓ quatlearn/_generated/ matches the derivations")
         return 0
     targets = [args.target] if args.target else None
     written = codegen.write(args.out or codegen.GENERATED, targets)
     for path in written:
-        console.print(f"wrote {path}")
+        print(f"wrote {path}")
     return 0
