@@ -3,7 +3,8 @@
 The same functions as :mod:`quatlearn.motion` (see it for the conventions), one value per
 call, through the generated pure-Python kernels of ``quatlearn/_generated/motion/``;
 ``integrate`` takes a sequence of T rates (or a callable of time) and returns T + 1
-quaternions. Bad input is a ``ValueError``/``TypeError`` naming the function and argument.
+quaternions. Bad input is a ``ValueError`` naming the function and argument (the checks of
+``quatlearn.scalar``, with this module's :data:`ARGUMENTS` for the names they lack).
 
 >>> to_rotvec(from_rotvec((0.0, 0.0, 1e-300)))
 (0.0, 0.0, 1e-300)
@@ -13,8 +14,10 @@ from __future__ import annotations
 
 import math
 import warnings
+from numbers import Real
 
 from ._generated.motion import motion as _kernels
+from ._validate import kind, require, require_choice
 
 __all__ = ["exp", "log", "from_rotvec", "to_rotvec", "integrate", "angular_velocity",
            "rpy_rates_to_omega", "omega_to_rpy_rates", "METHODS", "FRAMES", "GIMBAL_LOCK_COS"]
@@ -28,42 +31,40 @@ FRAMES = ("body", "world")
 GIMBAL_LOCK_COS = math.sqrt(2.0 ** -52)
 
 
-def _floats(function: str, name: str, value, size: int) -> tuple[float, ...]:
+#: Kinds of the arguments that the generated table of the quaternion API lacks (or means
+#: otherwise: its omega is slerp's angle), in its layout: (components, trailing shape, noun in
+#: the scalar API, layout in the batched one). Both motion layers check their arguments with it.
+ARGUMENTS = {
+    "q2": (4, (4,), "a quaternion (w, x, y, z)", "(..., 4), (w, x, y, z) order"),
+    "r": (3, (3,), "a rotation vector (x, y, z)", "(..., 3), rotation vectors (x, y, z)"),
+    "rpy": (3, (3,), "angles (roll, pitch, yaw)", "(..., 3), (roll, pitch, yaw)"),
+    "rates": (3, (3,), "rates (roll, pitch, yaw)", "(..., 3), (roll, pitch, yaw) rates"),
+    "omega": (3, (3,), "an angular velocity (x, y, z)", "(..., 3), angular velocities (x, y, z)"),
+    "dt": (0, (), "a real number", "(...), numbers"),
+}
+
+
+def _require(function: str, nonzero=(), positive=(), **arguments) -> list[tuple[float, ...] | float]:
+    """The arguments as floats (tuples of floats) once ``_validate.require`` accepts them."""
+    require(function, nonzero, positive, ARGUMENTS, **arguments)
+    return [float(v) if kind(n, ARGUMENTS)[0] == 0 else tuple(map(float, v)) for n, v in arguments.items()]
+
+
+def _sequence(function: str, name: str, values, positive: bool = False) -> list:
+    """``values[k]`` checked as ``name[k]`` each."""
+    named = {f"{name}[{k}]": value for k, value in enumerate(values)}
+    return _require(function, positive=tuple(named) if positive else (), **named)
+
+
+def _steps(function: str, dt, count: int | None) -> list[float]:
+    """Time steps > 0: ``dt`` a number (``count`` of it) or a sequence of numbers."""
     try:
-        items = tuple(float(c) for c in value)
-    except (TypeError, ValueError):
-        raise TypeError(f"{function}(): {name} must be {size} numbers; got {value!r}") from None
-    if len(items) != size:
-        raise ValueError(f"{function}(): {name} must have {size} components; got {len(items)}")
-    bad = next((i for i, c in enumerate(items) if not math.isfinite(c)), None)
-    if bad is not None:  # the policy of quatlearn.scalar: name the argument and the component
-        raise ValueError(f"{function}(): {name} must be finite (no inf or NaN); {name}[{bad}] is {items[bad]!r}")
-    return items
-
-
-def _number(function: str, name: str, value, positive: bool = False) -> float:
-    try:
-        number = float(value)
-    except (TypeError, ValueError):
-        raise TypeError(f"{function}(): {name} must be a number; got {value!r}") from None
-    if not math.isfinite(number):
-        raise ValueError(f"{function}(): {name} must be finite (no inf or NaN); got {number!r}")
-    if positive and not number > 0:
-        raise ValueError(f"{function}(): {name} must be > 0; got {value!r}")
-    return number
-
-
-def _quaternion(function: str, name: str, value) -> tuple[float, ...]:
-    q = _floats(function, name, value, 4)
-    if not any(q):
-        raise ValueError(f"{function}(): {name} must be non-zero; got {list(q)}")
-    return q
-
-
-def _choice(function: str, name: str, value, allowed) -> str:
-    if value not in allowed:
-        raise ValueError(f"{function}(): {name} must be one of {', '.join(map(repr, allowed))}; got {value!r}")
-    return value
+        values = list(dt)
+    except TypeError:  # a number (or what require then refuses)
+        if count is None:
+            raise ValueError(f"{function}(): with a number dt and a callable omega give steps=T") from None
+        return _require(function, positive=("dt",), dt=dt) * count
+    return _sequence(function, "dt", values, positive=True)
 
 
 def _scaled(q, by: float):
@@ -74,7 +75,7 @@ def _scaled(q, by: float):
 
 def exp(q) -> tuple[float, float, float, float]:
     """``exp(q) = e^w (cos‖v‖, sin‖v‖ v/‖v‖)`` of any quaternion q = (w, v)."""
-    w, x, y, z = _floats("exp", "q", q, 4)
+    w, x, y, z = _require("exp", q=q)[0]
     try:
         return _kernels.quaternion_exp(w, (x, y, z))
     except OverflowError:
@@ -96,7 +97,7 @@ def _split_kernel(name: str, q, *extra):
 
 def log(q) -> tuple[float, float, float, float]:
     """``log q = (ln‖q‖, atan2(s, w)/s · v)`` of a non-zero quaternion; log(−q) ≠ log(q)."""
-    q = _quaternion("log", "q", q)
+    q, = _require("log", ("q",), q=q)
     scaled, exponent = _scaled(q, max(map(abs, q)))
     # ln‖2^-e q‖ + e ln 2: the scaled norm neither overflows nor underflows
     return (_kernels.log_norm(scaled) + exponent * math.log(2.0), *_split_kernel("log_vector", q))
@@ -104,7 +105,7 @@ def log(q) -> tuple[float, float, float, float]:
 
 def from_rotvec(r) -> tuple[float, float, float, float]:
     """The unit quaternion exp(r/2) of a rotation vector r: angle ‖r‖ about r/‖r‖."""
-    return _kernels.exp_map(_floats("from_rotvec", "r", r, 3))
+    return _kernels.exp_map(*_require("from_rotvec", r=r))
 
 
 def _canonical(q):
@@ -115,7 +116,7 @@ def _canonical(q):
 
 def to_rotvec(q) -> tuple[float, float, float]:
     """The canonical rotation vector (angle in [0, π]) of a non-zero quaternion, via atan2."""
-    return _split_kernel("rotation_vector", _canonical(_quaternion("to_rotvec", "q", q)))
+    return _split_kernel("rotation_vector", _canonical(*_require("to_rotvec", ("q",), q=q)))
 
 
 def integrate(q0, omega, dt, method: str = "exact", frame: str = "body", renormalize: bool = False,
@@ -125,24 +126,26 @@ def integrate(q0, omega, dt, method: str = "exact", frame: str = "body", renorma
     :func:`quatlearn.motion.integrate` (RK4 from samples: mid-step rate the average of ω_k
     and ω_{k+1})."""
     function = "integrate"
-    _choice(function, "method", method, METHODS)
-    _choice(function, "frame", frame, FRAMES)
-    q = _quaternion(function, "q0", q0)
+    require_choice(function, "method", method, METHODS)
+    require_choice(function, "frame", frame, FRAMES)
+    q, = _require(function, ("q0",), q0=q0)
     if callable(omega):
-        if steps is None and isinstance(dt, (int, float)):
-            raise ValueError(f"{function}(): with a number dt and a callable omega give steps=T")
-        hs = [_number(function, "dt", dt, True)] * int(steps) if steps is not None else [
-            _number(function, f"dt[{k}]", h, True) for k, h in enumerate(dt)]
+        if steps is not None and not isinstance(dt, Real):
+            raise ValueError(f"{function}(): give steps only with a number dt")
+        hs = _steps(function, dt, None if steps is None else int(steps))
         times = [t0]
         for h in hs:
             times.append(times[-1] + h)
-        start = [_floats(function, f"omega({t!r})", omega(t), 3) for t in times[:-1]]
-        mid = [_floats(function, f"omega({t + h / 2!r})", omega(t + h / 2), 3) for t, h in zip(times, hs)]
-        end = [_floats(function, f"omega({t!r})", omega(t), 3) for t in times[1:]]
+
+        def at(t):
+            return _require(function, **{f"omega({t!r})": omega(t)})[0]
+
+        start = [at(t) for t in times[:-1]]
+        mid = [at(t + h / 2) for t, h in zip(times, hs)]
+        end = [at(t) for t in times[1:]]
     else:
-        start = [_floats(function, f"omega[{k}]", w, 3) for k, w in enumerate(omega)]
-        hs = ([_number(function, "dt", dt, True)] * len(start) if isinstance(dt, (int, float))
-              else [_number(function, f"dt[{k}]", h, True) for k, h in enumerate(dt)])
+        start = _sequence(function, "omega", omega)
+        hs = _steps(function, dt, len(start))
         if len(hs) != len(start):
             raise ValueError(f"{function}(): dt has {len(hs)} steps, omega {len(start)}")
         end = start[1:] + start[-1:]
@@ -168,9 +171,8 @@ def integrate(q0, omega, dt, method: str = "exact", frame: str = "body", renorma
 def angular_velocity(q1, q2, dt, frame: str = "body") -> tuple[float, float, float]:
     """The constant rate turning q1 into q2 in dt: r(q1* q2)/dt (body), r(q2 q1*)/dt (world)."""
     function = "angular_velocity"
-    _choice(function, "frame", frame, FRAMES)
-    a, b = _quaternion(function, "q1", q1), _quaternion(function, "q2", q2)
-    h = _number(function, "dt", dt, True)
+    require_choice(function, "frame", frame, FRAMES)
+    a, b, h = _require(function, ("q1", "q2"), ("dt",), q1=q1, q2=q2, dt=dt)
     relative = (_kernels.relative_body if frame == "body" else _kernels.relative_world)(a, b)
     return _split_kernel("rate_from_increment", _canonical(relative), h)
 
@@ -178,16 +180,16 @@ def angular_velocity(q1, q2, dt, frame: str = "body") -> tuple[float, float, flo
 def rpy_rates_to_omega(rpy, rates, frame: str = "body") -> tuple[float, float, float]:
     """ω = E (φ̇, θ̇, ψ̇) in the body or world frame at rpy = (roll, pitch, yaw)."""
     function = "rpy_rates_to_omega"
-    _choice(function, "frame", frame, FRAMES)
-    angles, r = _floats(function, "rpy", rpy, 3), _floats(function, "rates", rates, 3)
+    require_choice(function, "frame", frame, FRAMES)
+    angles, r = _require(function, rpy=rpy, rates=rates)
     return (_kernels.rpy_rates_to_body if frame == "body" else _kernels.rpy_rates_to_world)(angles, r)
 
 
 def omega_to_rpy_rates(rpy, omega, frame: str = "body") -> tuple[float, float, float]:
     """(φ̇, θ̇, ψ̇) = E⁻¹ ω; at gimbal lock (|cos pitch| < GIMBAL_LOCK_COS) NaNs and a RuntimeWarning."""
     function = "omega_to_rpy_rates"
-    _choice(function, "frame", frame, FRAMES)
-    angles, w = _floats(function, "rpy", rpy, 3), _floats(function, "omega", omega, 3)
+    require_choice(function, "frame", frame, FRAMES)
+    angles, w = _require(function, rpy=rpy, omega=omega)
     if abs(_kernels.rpy_rates_determinant(angles)) < GIMBAL_LOCK_COS:
         warnings.warn(f"{function}(): gimbal lock (|cos pitch| < {GIMBAL_LOCK_COS:.2g}) at rpy "
                       f"{list(angles)}: the rates are NaN", RuntimeWarning, stacklevel=2)

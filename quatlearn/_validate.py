@@ -1,8 +1,11 @@
 """Turning a failed scalar computation into an error that names the input and what was expected.
 
 Argument shapes and descriptions come from the generated table
-(``quatlearn/_generated/signatures.py``); a name it does not know is a number.
-Inf and NaN are refused like a wrong shape: the message names the first bad component.
+(``quatlearn/_generated/signatures.py``), or from a caller's table of the same layout for
+names it does not have (``quatlearn._motion_scalar.ARGUMENTS``); a name neither knows is a
+number. A subscripted name (``omega[2]``, ``omega(0.5)``: one sample of a sequence) has the
+kind of its base name. Inf and NaN are refused like a wrong shape: the message names the
+first bad component.
 """
 
 from __future__ import annotations
@@ -30,16 +33,23 @@ def _finite(value) -> bool:
         return False
 
 
-def _describe_problem(name: str, value) -> str | None:
+def kind(name: str, table) -> tuple | None:
+    """``name``'s row (components, trailing shape, noun, layout) in ``table``, else ARGUMENTS."""
+    base = name.split("[", 1)[0].split("(", 1)[0]
+    return (table or {}).get(base) or ARGUMENTS.get(base)
+
+
+def _describe_problem(name: str, value, table=None) -> str | None:
     """What is wrong with one argument, or None if it looks right."""
-    size = ARGUMENTS[name][0] if name in ARGUMENTS else 0
+    row = kind(name, table)
+    size = row[0] if row else 0
     if not size:
         if not _is_number(value):
             return f"{name} must be a real number; got {value!r}"
         if not _finite(value):
             return f"{name} must be finite (no inf or NaN); got {value!r}"
         return None
-    description = ARGUMENTS[name][2]
+    description = row[2]
     flat = _flatten(value)
     try:
         count = len(flat)
@@ -78,12 +88,27 @@ def scalar_error(function: str, error: Exception, **arguments) -> Exception:
     return error
 
 
-def require(function: str, nonzero: tuple[str, ...] = (), **arguments) -> None:
-    """Raise the ValueError ``scalar_error`` would, before any work (for composite functions)."""
+def require(function: str, nonzero: tuple[str, ...] = (), positive: tuple[str, ...] = (), table=None,
+            **arguments) -> None:
+    """Raise the ValueError ``scalar_error`` would, before any work (for composite functions).
+
+    ``nonzero``: arguments that must not be all zeros; ``positive``: numbers that must be > 0;
+    ``table``: argument kinds for names the generated table lacks (same layout as ARGUMENTS).
+    """
     for name, value in arguments.items():
-        problem = _describe_problem(name, value)
+        problem = _describe_problem(name, value, table)
         if problem:
             raise ValueError(f"{function}(): {problem}")
     for name in nonzero:
         if not any(_flatten(arguments[name])):
             raise ValueError(f"{function}(): {name} must be non-zero; got {arguments[name]!r}")
+    for name in positive:
+        if not arguments[name] > 0:
+            raise ValueError(f"{function}(): {name} must be > 0; got {arguments[name]!r}")
+
+
+def require_choice(function: str, name: str, value, allowed) -> str:
+    """``value`` if it is one of ``allowed``, else a ValueError listing them."""
+    if value not in allowed:
+        raise ValueError(f"{function}(): {name} must be one of {', '.join(map(repr, allowed))}; got {value!r}")
+    return value

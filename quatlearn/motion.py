@@ -32,7 +32,8 @@ from functools import lru_cache
 import numpy as np
 
 from . import _backend
-from ._motion_scalar import FRAMES, GIMBAL_LOCK_COS, METHODS
+from ._motion_scalar import ARGUMENTS, FRAMES, GIMBAL_LOCK_COS, METHODS
+from ._validate import kind, require_choice
 
 __all__ = ["exp", "log", "from_rotvec", "to_rotvec", "integrate", "angular_velocity",
            "rpy_rates_to_omega", "omega_to_rpy_rates", "METHODS", "FRAMES", "GIMBAL_LOCK_COS"]
@@ -54,60 +55,68 @@ def _numba():
     return motion_numba
 
 
-# -- argument checks -----------------------------------------------------------------------------
+# -- argument checks -------------------------------------------------------------------------------
+# The rules and messages of quatlearn._batched (prepare, check_finite, output) for motion's
+# argument names: those look names up in the quaternion API's generated table, which lacks q2,
+# r, rpy, rates and dt and whose omega is slerp's angle, so until they take a table this adapter
+# applies them with the kinds of quatlearn._motion_scalar.ARGUMENTS (the scalar layer's too).
 
 
-def _array(function: str, name: str, value, size: int) -> np.ndarray:
-    """``value`` as a float array with ``size`` components on the last axis (0: any shape), finite."""
+def _array(function: str, name: str, value) -> np.ndarray:
+    """``value`` as a float32 or float64 array with ``name``'s trailing shape, finite."""
+    _, trailing, _, layout = kind(name, ARGUMENTS)
     try:
         array = np.asarray(value)
-    except (TypeError, ValueError) as error:
+    except (TypeError, ValueError) as error:  # ragged nested sequences
         raise ValueError(f"{function}(): {name} must be an array of numbers; {error}") from None
     if array.dtype.kind not in "fiu":
         raise ValueError(f"{function}(): {name} must hold real numbers; got dtype {array.dtype}")
     if array.dtype not in _FLOATS:
         array = array.astype(np.float64)
-    if size and (array.ndim == 0 or array.shape[-1] != size):
-        raise ValueError(f"{function}(): {name} must have shape (..., {size}); got {array.shape}")
-    finite = np.isfinite(array)
-    if not finite.all():
-        _raise_at(function, name, array, ~finite, size, "must be finite (no inf or NaN)")
+    if trailing and array.shape[-len(trailing):] != trailing:
+        raise ValueError(f"{function}(): {name} must have shape {layout}; got {array.shape}")
+    bad = ~np.isfinite(array)
+    if bad.any():
+        _raise_at(function, name, array, bad.any(axis=-1) if trailing else bad, "must be finite (no inf or NaN)")
     return array
 
 
-def _raise_at(function, name, array, bad, size, text):
-    rows = bad.any(axis=-1) if size else bad
-    index = tuple(int(i) for i in np.argwhere(rows)[0])
-    shown = array[index].tolist() if index else array.tolist()
-    where = f"{name}[{', '.join(map(str, index))}] is" if index else "got"
-    raise ValueError(f"{function}(): {name} {text}; {where} {shown}")
+def _raise_at(function: str, name: str, array: np.ndarray, bad: np.ndarray, text: str):
+    """The ValueError for the first True of ``bad`` (one per row of ``array``)."""
+    if bad.ndim == 0:
+        raise ValueError(f"{function}(): {name} {text}; got {array.tolist()}")
+    index = tuple(int(i) for i in np.argwhere(bad)[0])
+    raise ValueError(f"{function}(): {name} {text}; {name}[{', '.join(map(str, index))}] is {array[index].tolist()}")
 
 
-def _dtype(*arrays) -> np.dtype:
-    return np.dtype(np.float32) if all(a.dtype == np.float32 for a in arrays) else np.dtype(np.float64)
+def _positive(function: str, name: str, array: np.ndarray) -> None:
+    if not (array > 0).all():
+        _raise_at(function, name, array, ~(array > 0), "must be > 0")
 
 
 def _nonzero(function: str, name: str, q: np.ndarray) -> None:
     zero = ~(q != 0).any(axis=-1)
     if zero.any():
-        _raise_at(function, name, q, zero[..., None] & np.ones(4, bool), 4, "must be non-zero")
+        _raise_at(function, name, q, zero, "must be non-zero")
+
+
+def _dtype(*arrays) -> np.dtype:
+    """float32 when every array is, else float64 (as _batched.prepare)."""
+    return np.dtype(np.float32) if all(a.dtype == np.float32 for a in arrays) else np.dtype(np.float64)
 
 
 def _store(function: str, result: np.ndarray, out, dtype) -> np.ndarray:
+    """``result`` as ``dtype``, or written into the caller's ``out`` (checked as _batched.output)."""
     if out is None:
         return result.astype(dtype, copy=False)
     if not isinstance(out, np.ndarray) or out.shape != result.shape or out.dtype != dtype:
         got = f"{out.shape} {out.dtype}" if isinstance(out, np.ndarray) else type(out).__name__
         raise ValueError(f"{function}(): out must be an ndarray of shape {result.shape} and dtype {dtype}; "
                          f"got {got}")
+    if not out.flags.writeable:
+        raise ValueError(f"{function}(): out must be writeable")
     out[...] = result
     return out
-
-
-def _choice(function: str, name: str, value: str, allowed) -> str:
-    if value not in allowed:
-        raise ValueError(f"{function}(): {name} must be one of {', '.join(map(repr, allowed))}; got {value!r}")
-    return value
 
 
 def _scaled(q: np.ndarray, by: np.ndarray) -> np.ndarray:
@@ -125,7 +134,7 @@ def exp(q, out=None) -> np.ndarray:
     >>> exp([0.0, np.pi / 2, 0.0, 0.0]).round(12)
     array([0., 1., 0., 0.])
     """
-    q = _array("exp", "q", q, 4)
+    q = _array("exp", "q", q)
     with np.errstate(over="ignore", invalid="ignore"):
         result = _numpy().quaternion_exp(q[..., 0], q[..., 1:])
     return _store("exp", result, out, q.dtype)
@@ -167,7 +176,7 @@ def log(q, out=None) -> np.ndarray:
     >>> log([-1.0, 0.0, 0.0, 0.0]).round(12)        # a negative real: π about x
     array([0.        , 3.14159265, 0.        , 0.        ])
     """
-    q = _array("log", "q", q, 4)
+    q = _array("log", "q", q)
     _nonzero("log", "q", q)
     scale = np.abs(q).max(axis=-1)
     _, exponent = np.frexp(scale)
@@ -182,7 +191,7 @@ def log(q, out=None) -> np.ndarray:
 def from_rotvec(r, out=None) -> np.ndarray:
     """The unit quaternion ``exp(r/2)`` of rotation vectors ``r`` (..., 3): the angle ‖r‖ about
     r/‖r‖; w ≥ 0 for ‖r‖ ≤ π. Small angles use the derived Taylor branch (exact to an ulp)."""
-    r = _array("from_rotvec", "r", r, 3)
+    r = _array("from_rotvec", "r", r)
     return _store("from_rotvec", _numpy().exp_map(r), out, r.dtype)
 
 
@@ -200,7 +209,7 @@ def to_rotvec(q, out=None) -> np.ndarray:
     Through ``2 atan2(s, w)/s · v`` (``log-map``), never ``2 acos(w)``: stable at θ → 0 (the
     derived Taylor branch) and at θ = π (w = ±0: π about n, either sign of q gives that turn).
     """
-    q = _array("to_rotvec", "q", q, 4)
+    q = _array("to_rotvec", "q", q)
     _nonzero("to_rotvec", "q", q)
     return _store("to_rotvec", _split_kernel("rotation_vector", _canonical(q.astype(np.float64))), out, q.dtype)
 
@@ -210,15 +219,12 @@ def to_rotvec(q, out=None) -> np.ndarray:
 
 def _steps(function, dt, steps):
     """A callable omega's time steps as float64 > 0, shape (T,) (a number with ``steps=T``)."""
-    dt = _array(function, "dt", dt, 0)
+    dt = _array(function, "dt", dt)
+    _positive(function, "dt", dt)
     if dt.ndim == 0 and steps is None:
         raise ValueError(f"{function}(): with a scalar dt and a callable omega give steps=T")
     if dt.ndim == 0:
         dt = np.full(int(steps), float(dt))
-    bad = ~(dt > 0)
-    if bad.any():
-        index = tuple(int(i) for i in np.argwhere(bad)[0])
-        raise ValueError(f"{function}(): dt must be > 0; dt[{', '.join(map(str, index))}] is {dt[index]}")
     return dt.astype(np.float64, copy=False)
 
 
@@ -235,7 +241,7 @@ def _sampled_rates(function, omega, q0, dt, steps, t0, method):
         times = t0 + np.concatenate([[0.0], np.cumsum(dt)])
 
         def at(t):
-            return _array(function, f"omega({t!r})", omega(float(t)), 3).astype(np.float64, copy=False)
+            return _array(function, f"omega({t!r})", omega(float(t))).astype(np.float64, copy=False)
 
         start = np.stack([at(t) for t in times[:-1]], axis=-2)
         if method != "rk4":
@@ -245,18 +251,15 @@ def _sampled_rates(function, omega, q0, dt, steps, t0, method):
         return start, mid, end, dt, q0.dtype
     if steps is not None:
         raise ValueError(f"{function}(): steps is for a callable omega; sampled omega has shape (..., T, 3)")
-    omega = _array(function, "omega", omega, 3)
+    omega = _array(function, "omega", omega)
     if omega.ndim < 2:
         raise ValueError(f"{function}(): omega must have shape (..., T, 3); got {omega.shape}")
     dtype = _dtype(q0, omega)
     omega = omega.astype(np.float64, copy=False)
-    dt = _array(function, "dt", dt, 0)
+    dt = _array(function, "dt", dt)
+    _positive(function, "dt", dt)
     if dt.ndim == 0:
         dt = np.full(omega.shape[-2], float(dt))
-    bad = ~(dt > 0)
-    if bad.any():
-        index = tuple(int(i) for i in np.argwhere(bad)[0])
-        raise ValueError(f"{function}(): dt must be > 0; dt[{', '.join(map(str, index))}] is {dt[index]}")
     try:
         dt = np.broadcast_to(dt.astype(np.float64), omega.shape[:-1])
     except ValueError:
@@ -287,9 +290,9 @@ def integrate(q0, omega, dt, method: str = "exact", frame: str = "body", renorma
     sampling makes it second order. Runs as a sequential Numba scan (NumPy loop without numba).
     """
     function = "integrate"
-    _choice(function, "method", method, METHODS)
-    _choice(function, "frame", frame, FRAMES)
-    q0 = _array(function, "q0", q0, 4)
+    require_choice(function, "method", method, METHODS)
+    require_choice(function, "frame", frame, FRAMES)
+    q0 = _array(function, "q0", q0)
     _nonzero(function, "q0", q0)
     start, mid, end, dt, dtype = _sampled_rates(function, omega, q0, dt, steps, t0, method)
     leading = np.broadcast_shapes(q0.shape[:-1], start.shape[:-2], dt.shape[:-1])
@@ -364,13 +367,12 @@ def angular_velocity(q1, q2, dt, frame: str = "body", out=None) -> np.ndarray:
     ``r(q1* q2)/dt`` in the body frame, ``r(q2 q1*)/dt`` in the world frame, with r the
     canonical rotation vector (the shorter turn, angle ≤ π: ω‖dt‖ up to π is recovered)."""
     function = "angular_velocity"
-    _choice(function, "frame", frame, FRAMES)
-    q1, q2 = _array(function, "q1", q1, 4), _array(function, "q2", q2, 4)
+    require_choice(function, "frame", frame, FRAMES)
+    q1, q2 = _array(function, "q1", q1), _array(function, "q2", q2)
     _nonzero(function, "q1", q1)
     _nonzero(function, "q2", q2)
-    dt_array = _array(function, "dt", dt, 0)
-    if not (dt_array > 0).all():
-        _raise_at(function, "dt", dt_array, ~(dt_array > 0), 0, "must be > 0")
+    dt_array = _array(function, "dt", dt)
+    _positive(function, "dt", dt_array)
     kernel = _numpy()
     relative = (kernel.relative_body if frame == "body" else kernel.relative_world)(q1, q2)
     shape = np.broadcast_shapes(relative.shape[:-1], dt_array.shape)
@@ -386,8 +388,8 @@ def rpy_rates_to_omega(rpy, rates, frame: str = "body", out=None) -> np.ndarray:
     """ω = E(φ, θ) (φ̇, θ̇, ψ̇) (body) or E_world(θ, ψ) (φ̇, θ̇, ψ̇) (world); rpy = (roll,
     pitch, yaw) and rates on the last axis (..., 3). Defined everywhere, gimbal lock included."""
     function = "rpy_rates_to_omega"
-    _choice(function, "frame", frame, FRAMES)
-    rpy, rates = _array(function, "rpy", rpy, 3), _array(function, "rates", rates, 3)
+    require_choice(function, "frame", frame, FRAMES)
+    rpy, rates = _array(function, "rpy", rpy), _array(function, "rates", rates)
     kernel = _numpy().rpy_rates_to_body if frame == "body" else _numpy().rpy_rates_to_world
     return _store(function, kernel(rpy, rates), out, _dtype(rpy, rates))
 
@@ -401,8 +403,8 @@ def omega_to_rpy_rates(rpy, omega, frame: str = "body", out=None) -> np.ndarray:
     through the lock — keeps every other row, like NumPy's own 0/0.
     """
     function = "omega_to_rpy_rates"
-    _choice(function, "frame", frame, FRAMES)
-    rpy, omega_array = _array(function, "rpy", rpy, 3), _array(function, "omega", omega, 3)
+    require_choice(function, "frame", frame, FRAMES)
+    rpy, omega_array = _array(function, "rpy", rpy), _array(function, "omega", omega)
     kernel = _numpy()
     locked = np.abs(kernel.rpy_rates_determinant(rpy)) < GIMBAL_LOCK_COS
     if locked.any():

@@ -158,10 +158,13 @@ def test_shapes_dtypes_and_out():
     assert motion.from_rotvec(r, out=out) is out
     with pytest.raises(ValueError, match=r"from_rotvec\(\): out must be an ndarray of shape \(2, 5, 4\)"):
         motion.from_rotvec(r, out=np.empty((2, 5, 4)))
+    out.flags.writeable = False
+    with pytest.raises(ValueError, match=r"from_rotvec\(\): out must be writeable"):
+        motion.from_rotvec(r, out=out)
 
 
 @pytest.mark.parametrize("call, message", [
-    (lambda: motion.to_rotvec([1.0, 0.0, 0.0]), r"to_rotvec\(\): q must have shape \(\.\.\., 4\); got \(3,\)"),
+    (lambda: motion.to_rotvec([1.0, 0.0, 0.0]), r"to_rotvec\(\): q must have shape \(\.\.\., 4\), \(w, x, y, z\) order; got \(3,\)"),
     (lambda: motion.to_rotvec([[1, 0, 0, 0], [0, 0, 0, 0]]),
      r"to_rotvec\(\): q must be non-zero; q\[1\] is \[0\.0, 0\.0, 0\.0, 0\.0\]"),
     (lambda: motion.log([[1, 0, 0, 0], [1, np.nan, 0, 0]]),

@@ -60,7 +60,30 @@ def test_errors_name_function_and_argument():
         scalar.to_rotvec((0, 0, 0, 0))
     with pytest.raises(ValueError, match=r"log\(\): q must be finite"):
         scalar.log((1, math.inf, 0, 0))
-    with pytest.raises(TypeError, match=r"from_rotvec\(\): r must be 3 numbers"):
+    with pytest.raises(ValueError, match=r"from_rotvec\(\): r must be a rotation vector \(x, y, z\); got None"):
         scalar.from_rotvec(None)
     with pytest.raises(ValueError, match=r"integrate\(\): dt\[1\] must be > 0"):
         scalar.integrate((1, 0, 0, 0), [(0, 0, 1)] * 2, [0.1, -0.1])
+
+
+@pytest.mark.parametrize("call, message", [
+    (lambda: scalar.angular_velocity((1, 0, 0, 0), (1, 0, 0, 0), 0.0), r"^angular_velocity\(\): dt must be > 0; got 0\.0$"),
+    (lambda: scalar.angular_velocity((1, 0, 0, 0), (0, 0, 0, 0), 0.1), r"^angular_velocity\(\): q2 must be non-zero"),
+    (lambda: scalar.rpy_rates_to_omega((1, 2), (0, 0, 0)),
+     r"^rpy_rates_to_omega\(\): rpy must be angles \(roll, pitch, yaw\) of 3 numbers; got 2"),
+    (lambda: scalar.omega_to_rpy_rates((0, 0, 0), (0, "a", 0)), r"^omega_to_rpy_rates\(\): omega must hold real numbers"),
+    (lambda: scalar.integrate((1, 0, 0, 0), lambda t: (0, 0, 1), 0.1), r"give steps=T"),
+    (lambda: scalar.integrate((1, 0, 0, 0), lambda t: (0, 0, math.nan if t > 0.15 else 1.0), 0.1, steps=3),
+     r"^integrate\(\): omega\(0\.2\) must be finite \(no inf or NaN\); omega\(0\.2\)\[2\] is nan$"),
+    (lambda: scalar.integrate((1, 0, 0, 0), [(0, 0, 1)], [0.1, 0.1]), r"dt has 2 steps, omega 1"),
+])
+def test_scalar_errors_use_the_shared_checks(call, message):
+    with pytest.raises(ValueError, match=message):
+        call()
+
+
+def test_both_layers_word_a_non_finite_argument_alike():
+    with pytest.raises(ValueError, match=r"^from_rotvec\(\): r must be finite \(no inf or NaN\); r\[1\] is nan$"):
+        scalar.from_rotvec((0.0, math.nan, 0.0))
+    with pytest.raises(ValueError, match=r"^from_rotvec\(\): r must be finite \(no inf or NaN\); r\[1\] is \[0\.0, nan, 0\.0\]$"):
+        motion.from_rotvec([[0.0, 0.0, 0.0], [0.0, math.nan, 0.0]])
