@@ -2,15 +2,21 @@
 
 References: the ``kinematics`` derivation (q̇ = ½ q (0, ω) for a body rate ω), and
 ``quatlearn._motion_scalar``'s ``from_rotvec`` (the exp map r ↦ exp(r/2), generated from
-``exp-map`` with its derived small-angle branch) and ``integrate`` (the exact step
+``exp-map`` with its derived small-angle branch), ``to_rotvec`` (the canonical rotation vector
+2·atan2(s, w)/s · v of the sign with w ≥ 0, ``log-map``) and ``integrate`` (the exact step
 q_{k+1} = q_k exp(ω_k Δt/2), ω_k held over each sample; ``integration``). q̇ is compared
 exactly: it is a 4-vector of rates, not a rotation, so −q̇ is wrong. Quaternions are compared
-as rotations (q and −q count, unit length required), the attitudes of a trace one by one.
+as rotations (q and −q count, unit length required), the attitudes of a trace one by one;
+rotation vectors relative to their length (``compare.RotationVector``), so that a tiny
+rotation must be as accurate as a large one.
 
 The edge cases are fixed here, met under every seed: r = 0 exactly, a tiny r whose squares
 underflow (1e-170: √(r·r) is 0 though r is not), θ ≈ 1e-12 (where sin(θ/2)/θ is still exact,
 so a correct answer without a small-angle branch must pass it), θ = π about x and about a
-general axis, θ = 2π and 10; traces from a tilted start (so that ω's frame matters), a gyro
+general axis, θ = 2π and 10; for the log map the identity, a vector part whose squares
+underflow, θ = 1e-9 (w rounds to 1, so 2·acos(w) is 0), 3e-8, 1e-6 and 1e-5 (where 2·acos(w)
+is off by 7e-3, 4e-5 and 4e-8 of θ: the tolerance is 1e-9 of θ), w = 0 (θ = π, either sign)
+and w < 0 (the canonical sign flips it); traces from a tilted start (so that ω's frame matters), a gyro
 at rest (zero rates: the exp map's r = 0 inside the integration), one step of π and a long
 trace of 2000 samples.
 """
@@ -24,7 +30,7 @@ from quatlearn import derive, scalar
 from quatlearn.derive.symbols import quaternion_symbols
 from quatlearn.grading import feedback
 from quatlearn.grading.check import Case, ExpressionCheck, FunctionCheck
-from quatlearn.grading.compare import Rotation
+from quatlearn.grading.compare import Rotation, RotationVector
 
 
 def _rate_body():
@@ -52,6 +58,21 @@ def from_rotvec_check(name: str, cases: list[Case], points: float) -> FunctionCh
                   feedback.no_small_angle_branch(motion.from_rotvec),
                   feedback.no_small_angle_branch(motion.from_rotvec, hypot=True),
                   feedback.xyzw_out(motion.from_rotvec)),
+    )
+
+
+def to_rotvec_check(name: str, cases: list[Case], points: float) -> FunctionCheck:
+    reference = motion.to_rotvec
+    return FunctionCheck(
+        f"to_rotvec — {name}", "to_rotvec", reference, cases, compare=RotationVector(),
+        points=points, returns="a tuple (r_x, r_y, r_z)",
+        mistakes=(feedback.acos_angle(reference),
+                  feedback.acos_angle(reference, axis="sine-guarded"),
+                  feedback.acos_angle(reference, axis="sine"),
+                  feedback.log_no_small_angle_branch(reference),
+                  feedback.log_no_small_angle_branch(reference, hypot=True),
+                  feedback.rotvec_not_canonical(),
+                  feedback.rotvec_half_angle(reference)),
     )
 
 
@@ -84,6 +105,32 @@ def rotvec_cases() -> list[Case]:
         Case(((0.0, 2 * math.pi, 0.0),), "θ = 2π: the identity rotation (as −1)"),
         Case(((2.0, -1.0, 0.5),), "a general rotation vector"),
         Case(((6.0, 8.0, 0.0),), "θ = 10, more than a full turn"),
+    ]
+
+
+def negated(q):
+    return tuple(-c for c in q)
+
+
+def quaternion_cases() -> list[Case]:
+    general = (0.36, -0.48, 0.8)
+    other = (-0.6, 0.0, 0.8)
+
+    def turn(axis, angle):
+        return scalar.from_axis_angle(axis, angle)
+
+    return [
+        Case(((1.0, 0.0, 0.0, 0.0),), "the identity: r = 0"),
+        Case(((1.0, 1e-170, -2e-170, 5e-171),), "v ≈ 1e-170: every v_i² underflows, √(v·v) = 0 though v ≠ 0"),
+        Case((turn(general, 1e-9),), "θ = 1e-9: w rounds to 1"),
+        Case((turn(other, 3e-8),), "θ = 3e-8"),
+        Case((turn(general, 1e-6),), "θ = 1e-6"),
+        Case((negated(turn(other, 1e-5)),), "θ = 1e-5, given with w < 0 (w ≈ −1)"),
+        Case((turn((0.0, 0.0, 1.0), math.pi / 2),), "90° about z"),
+        Case((turn(general, 2.0),), "θ = 2 about a general axis"),
+        Case(((0.0, 0.6, 0.0, 0.8),), "w = 0: θ = π (r and −r both count)"),
+        Case((negated(turn(other, 1.2)),), "w < 0: the canonical sign is −q, θ = 1.2"),
+        Case((turn(general, math.pi + 0.2),), "a turn of π + 0.2: w < 0, canonically π − 0.2 the other way"),
     ]
 
 
@@ -121,5 +168,6 @@ def checks() -> list:
                       feedback.mistake("omega-wrong-frame", _rate_world_side)),
         ),
         from_rotvec_check("r = 0, tiny r, θ = π, 2π and 10", rotvec_cases(), 2),
+        to_rotvec_check("identity, tiny v, θ = 1e-9 … 1e-5, θ = π, w < 0", quaternion_cases(), 2),
         integrate_check("constant rates, coning, a gyro at rest, a long trace", trace_cases(), 3),
     ]

@@ -29,6 +29,20 @@ def from_rotvec(r):
     return (math.cos(theta / 2), r[0] * factor, r[1] * factor, r[2] * factor)
 
 
+def to_rotvec(q):
+    w, x, y, z = (float(c) for c in q)
+    if w < 0:  # q and −q are one rotation: the canonical sign has w ≥ 0, so θ ∈ [0, π]
+        w, x, y, z = -w, -x, -y, -z
+    s = math.hypot(x, y, z)
+    if s < 1e-4 * w:
+        # 2·atan2(s, w)/s = (2/w)(1 − t²/3 + t⁴/5 − …), t = s/w; the t⁴ term is below 1e-16 here
+        t = s / w
+        factor = 2 / w * (1 - t * t / 3)
+    else:
+        factor = 2 * math.atan2(s, w) / s
+    return (factor * x, factor * y, factor * z)
+
+
 def integrate_gyro(q0, omegas, dt):
     q = tuple(float(c) for c in q0)
     attitudes = [q]

@@ -3,7 +3,8 @@
 #
 # A gyroscope measures the angular velocity `ω = (ω_x, ω_y, ω_z)` in **rad/s**, in the
 # body's own axes. This set derives how the attitude quaternion changes under it, turns a
-# rotation vector into a quaternion (the exp map), and integrates a gyro trace.
+# rotation vector into a quaternion (the exp map) and back (the log map), and integrates a
+# gyro trace.
 # Quaternions are tuples `(w, x, y, z)`, **w first**; Hamilton product. Fill in every
 # function that raises `NotImplementedError` and every answer that is `None`, then run
 #
@@ -52,7 +53,28 @@ def from_rotvec(r):
 
 
 # %% [markdown]
-# ## Task 3 — integrate a gyro trace
+# ## Task 3 — the log map: a quaternion's rotation vector
+#
+# Undo Task 2: for a unit quaternion `q = (w, v)` return its rotation vector `r = θ n`, the
+# **canonical** one — `q` and `−q` are the same rotation, so take the sign with `w ≥ 0`, which
+# puts `θ` in [0, π]. Then `q = (cos(θ/2), sin(θ/2) n)`, so `‖v‖ = sin(θ/2)`: use
+# `θ = 2·atan2(‖v‖, w)`, accurate at every angle. `θ = 2·acos(w)` is not: `acos` is
+# ill-conditioned at `w = 1`, and below `θ ≈ 2e-8` `w` rounds to exactly 1. `r = (θ/‖v‖) v`
+# needs a small-angle branch (at `v = 0`, and where `√(v·v)` underflows): its limit is `2v/w`.
+#
+# **How it is checked:** relative to the vector's length — within 1e-9·`‖r‖` of the expected
+# `r` (a tiny rotation must be as accurate, digit for digit, as a large one); at `θ = π` both
+# `r` and `−r` count. The cases include the identity, `‖v‖ ≈ 1e-170`, `θ` from 1e-9 to 1e-5,
+# `w = 0` and `w < 0`.
+
+# %%
+def to_rotvec(q):
+    """The canonical rotation vector (r_x, r_y, r_z), θ in [0, π], of the unit quaternion ``q``."""
+    raise NotImplementedError
+
+
+# %% [markdown]
+# ## Task 4 — integrate a gyro trace
 #
 # `omegas` holds N gyro samples `ω_0 … ω_{N−1}` (rad/s, body axes), each held for `dt`
 # seconds. Starting from the unit quaternion `q0`, return the N + 1 attitudes

@@ -11,6 +11,10 @@
   one, the rotation the angles make is compared instead.
 * ``Exact`` — every component, ``|a − b| ≤ tol·(1 + |b|)``: where the components themselves
   (their sign, their order) are the question.
+* ``RotationVector`` — rotation vectors ``r = θ n`` relative to their length,
+  ``‖r − r_ref‖ ≤ tol·‖r_ref‖``, so that a rotation of 1e-9 rad must be as accurate, digit
+  for digit, as one of 1 rad; the canonical vector (θ ∈ [0, π]) is asked for, and at θ = π,
+  where ``r`` and ``−r`` are both canonical, either counts.
 
 Tolerances follow the conditioning of the input: near gimbal lock an exact formula (asin of
 a rounded sine) cannot be more accurate than ``ε/cos θ``, so the tolerance grows by that
@@ -29,7 +33,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-__all__ = ["EPS", "Angles", "Comparison", "Exact", "Rotation", "rotation_angle"]
+__all__ = ["EPS", "Angles", "Comparison", "Exact", "Rotation", "RotationVector", "rotation_angle"]
 
 EPS = 2.0 ** -52
 #: rounding errors of an exactly computed answer, in units of EPS, that a tolerance allows
@@ -128,6 +132,54 @@ class Rotation:
 
 
 @dataclass(frozen=True)
+class RotationVector:
+    """Rotation vectors ``θ n`` compared relative to the expected one's length:
+    ``‖r − r_ref‖ ≤ tol·‖r_ref‖`` (a zero vector must come out exactly zero). Where
+    ``‖r_ref‖`` is π within ``tol``, ``−r`` counts too (q = (0, v): both are canonical).
+    A length above π is reported: the canonical vector has θ ∈ [0, π]."""
+
+    tol: float = 1e-9
+    name = "rotation vector"
+
+    def describe(self) -> str:
+        return (f"compared as rotation vectors relative to their length: within {self.tol:g}·‖r‖ "
+                "of the expected r (at θ = π, r or −r)")
+
+    def problem(self, got, args) -> str:
+        length = math.hypot(*got)
+        if length > math.pi * (1 + self.tol):
+            return (f"has length θ = {length!r} > π: the canonical rotation vector has θ in [0, π] "
+                    "(the sign of q with w ≥ 0)")
+        return ""
+
+    def _off(self, got, expected) -> float:
+        return math.hypot(*(a - b for a, b in zip(got, expected)))
+
+    def _error(self, got, expected) -> float:
+        """The distance to ``expected``, or to ``−expected`` where θ = π allows both."""
+        off = self._off(got, expected)
+        if abs(math.hypot(*expected) - math.pi) <= self.tol * math.pi:
+            off = min(off, self._off(got, [-c for c in expected]))
+        return off
+
+    def same(self, got, expected, args) -> bool:
+        if len(got) != len(expected) or self.problem(got, args):
+            return False
+        return self._error(got, expected) <= self.tol * math.hypot(*expected)
+
+    def matches(self, got, modelled, args) -> bool:
+        """The same vector as the model's, relative to its length (sign included)."""
+        return len(got) == len(modelled) and self._off(got, modelled) <= self.tol * math.hypot(*modelled)
+
+    def gap(self, got, expected, args) -> str:
+        off, length = self._error(got, expected), math.hypot(*expected)
+        if length == 0:
+            return f"off by {off:.3g}; the expected vector is zero (tolerance: exactly zero)"
+        return (f"off by {off:.3g}, {off / length:.3g} of the expected length θ = {length:.3g} "
+                f"(tolerance {self.tol:g} of the length)")
+
+
+@dataclass(frozen=True)
 class Angles:
     """Angles modulo 2π: a roll-pitch-yaw triple (pitch in [−π/2, π/2]) or one angle per
     value. Where ``|cos(pitch)| < lock``, the triples are compared as the rotations
@@ -202,4 +254,4 @@ def _wrap(angle: float) -> float:
     return (angle + math.pi) % (2 * math.pi) - math.pi
 
 
-Comparison = Exact | Rotation | Angles
+Comparison = Exact | Rotation | RotationVector | Angles

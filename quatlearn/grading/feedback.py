@@ -23,12 +23,14 @@ from dataclasses import dataclass
 __all__ = [
     "MESSAGES",
     "Mistake",
+    "acos_angle",
     "conjugate_as_inverse",
     "degrees_in",
     "degrees_out",
     "degrees_per_second",
     "exp_full_angle",
     "full_angle",
+    "log_no_small_angle_branch",
     "missing_half_rate",
     "mistake",
     "naive_trace",
@@ -39,6 +41,8 @@ __all__ = [
     "pure_yaw_shortcut",
     "read_transposed",
     "roll_yaw_swapped_out",
+    "rotvec_half_angle",
+    "rotvec_not_canonical",
     "rpy_wrong_order",
     "sandwich_over_norm",
     "squares_plus_one",
@@ -183,6 +187,29 @@ MESSAGES = {
         "1e-154 even when r ≠ 0: below a small angle use the series "
         "sin(θ/2)/θ = ½ − θ²/48 + θ⁴/3840 (the exp map's small-angle branch, `quatlearn derive "
         "exp-map`), which has no division"
+    ),
+    "acos-angle": (
+        "θ = 2·acos(w) loses the small angles: acos is ill-conditioned at w = 1 (its slope "
+        "−1/√(1 − w²) is unbounded), so the rounding of w alone (about 1e-16) costs a relative "
+        "error of about 4e-16/θ² — 4e-5 at θ = 1e-6 — and below θ ≈ 2e-8 w rounds to exactly 1 "
+        "and θ comes out 0; use θ = 2·atan2(‖v‖, w), accurate to an ulp at every angle "
+        "(`quatlearn derive log-map`)"
+    ),
+    "log-no-small-angle-branch": (
+        "θ/‖v‖ is 0/0 at the identity, and ‖v‖ = √(v·v) underflows to 0 for ‖v‖ below about "
+        "1e-154 even when v ≠ 0: below a small ‖v‖ use the limit 2·atan2(s, w)/s = "
+        "(2/w)(1 − t²/3 + …), t = s/w, so r = 2v/w there (the log map's small-angle branch, "
+        "`quatlearn derive log-map`), which has no division by ‖v‖"
+    ),
+    "rotvec-not-canonical": (
+        "q and −q are the same rotation, and you kept the sign with w < 0: its angle "
+        "2·atan2(‖v‖, w) is more than π. The canonical rotation vector takes the sign with "
+        "w ≥ 0 (negate q first when w < 0), so that θ is in [0, π] (`quatlearn derive log-map`)"
+    ),
+    "rotvec-half-angle": (
+        "you returned log q = (θ/2) n, half the rotation vector: q = (cos(θ/2), sin(θ/2) n) "
+        "holds the half angle, so r = 2 log q = θ n with θ = 2·atan2(‖v‖, w) "
+        "(`quatlearn derive log-map`)"
     ),
 }
 
@@ -497,3 +524,63 @@ def no_small_angle_branch(reference: Callable, hypot: bool = False) -> Mistake:
         return reference(r)
 
     return mistake("no-small-angle-branch", model)
+
+
+# -- the log map: quaternion to rotation vector ------------------------------------------------
+
+
+def _canonical_w(q) -> float:
+    """``|w|``: the real part of the sign of ``q`` with w ≥ 0."""
+    return abs(float(q[0]))
+
+
+def acos_angle(reference: Callable, axis: str = "normalised") -> Mistake:
+    """``reference(q)`` (the canonical rotation vector) with its angle from ``2·acos(w)``
+    (w ≥ 0). ``axis="normalised"``: that angle along the reference's direction ``v/‖v‖``, so
+    the vector carries acos's error (relative ≈ 4e-16/θ², and 0 where w rounds to 1);
+    ``"sine"``: ``n = v/sin(θ/2)`` with the same θ, whose error cancels where w < 1 and which
+    raises where w rounds to 1 (θ = 0, 0/0); ``"sine-guarded"``: the same, 0 where θ = 0."""
+    if axis not in ("normalised", "sine", "sine-guarded"):
+        raise ValueError(f"acos_angle(): axis must be 'normalised', 'sine' or 'sine-guarded'; got {axis!r}")
+
+    def model(q):
+        theta = 2 * math.acos(_canonical_w(q))
+        right = reference(q)
+        if axis == "normalised":
+            length = math.hypot(*right)
+            return tuple(theta * c / length if length else 0.0 for c in right)
+        if theta == 0:
+            if axis == "sine":
+                raise ZeroDivisionError("float division by zero")
+            return (0.0, 0.0, 0.0)
+        return right
+
+    return mistake("acos-angle", model)
+
+
+def log_no_small_angle_branch(reference: Callable, hypot: bool = False) -> Mistake:
+    """``reference(q)``, except that it raises where ``s = ‖v‖`` computed as ``√(v·v)`` is 0 —
+    at the identity and wherever every ``v_i²`` underflows — as ``atan2(s, w)/s`` with no
+    small-angle branch does; ``hypot=True``: ``s`` from ``math.hypot``, 0 only at v = 0."""
+
+    def model(q):
+        v = [float(c) for c in q[1:]]
+        s = math.hypot(*v) if hypot else math.sqrt(sum(c * c for c in v))
+        if s == 0:
+            raise ZeroDivisionError("float division by zero")
+        return reference(q)
+
+    return mistake("log-no-small-angle-branch", model)
+
+
+def rotvec_not_canonical() -> Mistake:
+    """``2 log q`` for the sign of ``q`` as given: the angle ``2·atan2(‖v‖, w)`` is above π
+    where w < 0 (the same rotation as the canonical vector, another vector)."""
+    from quatlearn import motion
+
+    return mistake("rotvec-not-canonical", lambda q: tuple(2.0 * float(c) for c in motion.log(q)[1:]))
+
+
+def rotvec_half_angle(reference: Callable) -> Mistake:
+    """Half of ``reference(q)``: the vector part of ``log q``, ``(θ/2) n``."""
+    return mistake("rotvec-half-angle", lambda q: tuple(float(c) / 2 for c in reference(q)))

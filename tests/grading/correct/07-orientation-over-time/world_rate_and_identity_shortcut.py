@@ -2,7 +2,9 @@
 # The world-frame route done right: ω_world = q ω q*, then q ← exp(ω_world dt/2) q, which is
 # q exp(ω dt/2) again (renormalised each step). Q_DOT in the body form, each component
 # written by hand. The exp map returns the identity when √(r·r) is 0: for r ≈ 1e-170 that is
-# 1e-170 rad from the exact answer, well within tolerance.
+# 1e-170 rad from the exact answer, well within tolerance. The log map is 2·atan2(‖v‖, |w|)
+# along ±v/‖v‖ (the sign of w), ‖v‖ from math.hypot, which is 0 only at the identity: atan2
+# needs no series at small angles, so that is the only branch.
 # expect-full-marks
 import math
 
@@ -32,6 +34,15 @@ def from_rotvec(r):
         return (1.0, 0.0, 0.0, 0.0)
     s = math.sin(theta / 2) / theta
     return (math.cos(theta / 2), s * r[0], s * r[1], s * r[2])
+
+
+def to_rotvec(q):
+    w, x, y, z = q
+    s = math.hypot(x, y, z)
+    if s == 0.0:
+        return (0.0, 0.0, 0.0)
+    k = math.copysign(2 * math.atan2(s, abs(w)) / s, w)
+    return (k * x, k * y, k * z)
 
 
 def integrate_gyro(q0, omegas, dt):
