@@ -26,6 +26,10 @@ much, and a check never asks for more accuracy than the reference itself has.
     True
     >>> Exact().same([0.0, 0.0, 0.0, -1.0], [0.0, 0.0, 0.0, 1.0], ())
     False
+    >>> RotationVector().same([0.0, 0.0, 1.0000001e-9], [0.0, 0.0, 1e-9], ())   # off by 1e-7 of θ
+    False
+    >>> RotationVector().same([0.0, 0.0, -math.pi], [0.0, 0.0, math.pi], ())     # θ = π: −r is r
+    True
 """
 
 from __future__ import annotations
