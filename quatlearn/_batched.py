@@ -12,13 +12,20 @@ Numba kernels find both inside their loop (they return the counts, see
 ``quatlearn.codegen.numba``), so a good call costs no extra pass; on the NumPy backend
 each argument is checked with ``isfinite`` before the kernel runs.
 
-The common case — float arrays of equal leading shape — takes a short path: at N ≈ 1000
-the Python around the kernel costs about as much as the kernel itself.
+The common case — float ndarrays of one dtype and equal leading shape, on numba — takes a
+short path (see :func:`apply`): its checks run once per call shape and are remembered,
+and the kernel is called through its compiled entry point, not numba's dispatcher. At
+one quaternion the call then costs about twice the bare kernel call; at N ≈ 1000 the
+kernel itself is most of it.
+
+A Dask array argument is detected on the general path only (never on the short one) and
+hands the call to :mod:`quatlearn._dask`, one kernel call per chunk.
 """
 
 from __future__ import annotations
 
 import math
+from typing import NamedTuple
 
 import numpy as np
 
@@ -201,45 +208,67 @@ def _zero_error(function: str, signature, arrays) -> ValueError | None:
     return None
 
 
-_F64 = np.dtype(np.float64)
+_NDARRAY = np.ndarray
+#: (kernel, names, shape and dtype of each argument) -> _Plan, or None where the call needs
+#: the general path; filled on the first call of each shape, so a repeated call only looks up
+_PLANS: dict[tuple, "_Plan | None"] = {}
+_MAX_PLANS = 512
 
 
-def _fast_path(function: str, kernel: str, arguments: tuple, out, names) -> np.ndarray | None:
-    """The whole call for C-contiguous float64 rows of one length on the numba backend.
+class _Plan(NamedTuple):
+    """What a checked call shape needs: the compiled entry point, the result's shape and
+    dtype, and the argument names for error messages."""
 
-    Returns None (and does nothing) for anything else, which then takes the general path.
-    At N ≈ 1000 every attribute read here is a few percent of the call, hence the terse checks.
-    """
+    entry: object
+    shape: tuple[int, ...]
+    dtype: np.dtype
+    signature: tuple[str, ...]
+
+
+def _entry_point(kernel: str, parallel: bool, dtype: np.dtype, arity: int):
+    """The compiled function for 1-D C-contiguous ``dtype`` rows, called without numba's
+    dispatcher (which would type every argument again on every call); the dispatcher
+    itself where numba offers no entry point."""
+    import numba
+
+    dispatcher = _backend.numba_kernel(kernel, parallel)
+    rows = numba.types.Array(numba.from_dtype(dtype), 1, "C")
+    try:
+        return dispatcher.compile((rows,) * (arity + 1))
+    except (AttributeError, TypeError):  # pragma: no cover - a numba without Dispatcher.compile
+        return dispatcher
+
+
+def _plan(kernel: str, names, arrays: tuple) -> _Plan | None:
+    """The plan for ``arrays`` (exact ndarrays), or None: broadcasting, mixed or non-float
+    dtypes and wrong trailing shapes go the general path, which explains what is wrong."""
     signature, trailing = SIGNATURES[kernel]
     signature = names or signature
-    first = arguments[0]
-    if type(first) is not np.ndarray or first.dtype is not _F64 or not first.ndim:
+    dtype = arrays[0].dtype
+    if dtype not in _FLOATS or len(arrays) != len(signature):
         return None
-    if _backend.name() != "numba":
-        return None
-    n = first.shape[0]
-    flat = []
-    for name, array in zip(signature, arguments):
-        size = ARGUMENTS[name][0]
-        if (
-            type(array) is not np.ndarray
-            or array.dtype is not _F64
-            or array.shape != ((n, size) if size else (n,))
-            or not array.flags.c_contiguous
-        ):
-            return None  # matrices arrive as (n, 3, 3) and fail here: the general path reshapes
-        flat.append(array.ravel())
-    expected = (n,) + trailing
-    if out is None:
-        out = np.empty(expected)
-    elif not (type(out) is np.ndarray and out.shape == expected and out.dtype is _F64
-              and out.flags.c_contiguous and out.flags.writeable):
-        return None
-    target = out.ravel()
-    counts = _backend.numba_kernel(kernel, n >= _backend.PARALLEL_THRESHOLD)(*flat, target)
-    if counts[0] or counts[1]:
-        _raise_for(function, signature, list(arguments), counts, target)
-    return out
+    leading = None
+    for name, array in zip(signature, arrays):
+        core = _trailing(name)
+        shape = array.shape
+        if array.dtype != dtype or array.ndim < len(core) or shape[array.ndim - len(core):] != core:
+            return None
+        if leading is None:
+            leading = shape[: array.ndim - len(core)]
+        elif shape[: array.ndim - len(core)] != leading:
+            return None
+    parallel = math.prod(leading) >= _backend.PARALLEL_THRESHOLD
+    entry = _entry_point(kernel, parallel, np.dtype(dtype), len(arrays))
+    return _Plan(entry, leading + trailing, np.dtype(dtype), signature)
+
+
+def _new_plan(key: tuple, kernel: str, names, arguments: tuple) -> _Plan | None:
+    """Check ``arguments`` once for their call shape and remember the plan under ``key``."""
+    if len(_PLANS) >= _MAX_PLANS:  # a program sweeping through many sizes
+        _PLANS.clear()
+    exact = all(type(a) is _NDARRAY for a in arguments)  # no subclasses, no dask arrays
+    plan = _PLANS[key] = _plan(kernel, names, arguments) if exact else None
+    return plan
 
 
 def apply(function: str, arguments: tuple, out=None, kernel: str | None = None,
@@ -248,10 +277,51 @@ def apply(function: str, arguments: tuple, out=None, kernel: str | None = None,
 
     ``kernel`` is the generated function (default: the same name as ``function``, the
     public name that error messages use); ``names`` as for :func:`prepare`.
+
+    Float ndarrays of one dtype and one leading shape on numba take a short path, inline
+    here because at one quaternion every Python call counts: the shape and dtype checks
+    ran on the first call of that shape (:data:`_PLANS`), so a repeated call costs a
+    dictionary look-up, ``ravel`` (a view of C-contiguous arrays, a contiguous copy of any
+    other) and the compiled kernel, which still counts inf, NaN and zeros on every call
+    (:func:`_raise_for` explains them). Anything else takes the general path.
     """
     kernel = kernel or function
-    result = _fast_path(function, kernel, arguments, out, names)
-    if result is not None:
-        return result
+    if _backend.name() == "numba":
+        count = len(arguments)
+        try:  # the key, unrolled for up to three arguments
+            if count == 1:
+                (a,) = arguments
+                key = (kernel, names, type(a), a.shape, a.dtype)
+            elif count == 2:
+                a, b = arguments
+                key = (kernel, names, type(a), a.shape, a.dtype, type(b), b.shape, b.dtype)
+            elif count == 3:
+                a, b, c = arguments
+                key = (kernel, names, type(a), a.shape, a.dtype, type(b), b.shape, b.dtype,
+                       type(c), c.shape, c.dtype)
+            else:
+                key = (kernel, names, *[(type(a), a.shape, a.dtype) for a in arguments])
+            plan = _PLANS[key]
+        except (AttributeError, TypeError):  # not arrays (lists, numbers), unhashable shapes
+            plan = None
+        except KeyError:
+            plan = _new_plan(key, kernel, names, arguments)
+        if plan is not None and (out is None or (
+                type(out) is _NDARRAY and out.shape == plan.shape and out.dtype == plan.dtype
+                and out.flags.c_contiguous and out.flags.writeable)):
+            if out is None:
+                out = np.empty(plan.shape, plan.dtype)
+            target = out.ravel()
+            if count == 1:
+                counts = plan.entry(a.ravel(), target)
+            elif count == 2:
+                counts = plan.entry(a.ravel(), b.ravel(), target)
+            elif count == 3:
+                counts = plan.entry(a.ravel(), b.ravel(), c.ravel(), target)
+            else:
+                counts = plan.entry(*[array.ravel() for array in arguments], target)
+            if counts[0] or counts[1]:
+                _raise_for(function, plan.signature, list(arguments), counts, target)
+            return out
     arrays, shape, dtype = prepare(function, kernel, arguments, names)
     return run(function, kernel, arrays, shape, output(function, kernel, shape, dtype, out), names)
