@@ -29,7 +29,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from . import _backend
+from . import _backend, _dask
 from ._generated.signatures import ARGUMENTS, SIGNATURES
 
 _FLOATS = (np.dtype(np.float64), np.dtype(np.float32))
@@ -323,5 +323,10 @@ def apply(function: str, arguments: tuple, out=None, kernel: str | None = None,
             if counts[0] or counts[1]:
                 _raise_for(function, plan.signature, list(arguments), counts, target)
             return out
+    if _dask.found(arguments):
+        signature = names or SIGNATURES[kernel][0]
+        cores = tuple(len(_trailing(name)) for name in signature)
+        return _dask.map_chunks(function, _dask.Kernel(function, kernel, names), signature,
+                                arguments, cores, out)
     arrays, shape, dtype = prepare(function, kernel, arguments, names)
     return run(function, kernel, arrays, shape, output(function, kernel, shape, dtype, out), names)

@@ -22,6 +22,10 @@ are accurate from subnormal components up to ``1.7e308``, and no call emits a Nu
 warning. A result that is itself beyond the float range (``inverse`` of a subnormal
 quaternion, ``norm`` of one near the largest float) is ``±inf``.
 
+Dask arrays work wherever arrays do (``pip install quatlearn[dask]``): the result is a
+lazy Dask array, one kernel call per chunk, chunked like the leading axes of the inputs;
+``out=`` is refused (see ``quatlearn._dask``).
+
 >>> multiply([0, 1, 0, 0], [0, 0, 1, 0])          # i j = k
 array([0., 0., 0., 1.])
 >>> rotate(from_rpy(0, 0, np.pi / 2), [1, 0, 0]).round(12)
@@ -32,7 +36,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import tolerances
+from . import _dask, tolerances
 from ._batched import apply, check_finite, output, prepare, run
 
 __all__ = [
@@ -75,6 +79,7 @@ def inverse(q, out=None) -> np.ndarray:
     return apply("inverse", (q,), out)
 
 
+@_dask.chunked(1)
 def canonical(q, out=None) -> np.ndarray:
     """The sign of ``q`` with ``w > 0`` (where ``w = 0``, the first non-zero component > 0).
 
@@ -119,6 +124,7 @@ def from_axis_angle(axis, angle, out=None) -> np.ndarray:
     return apply("from_axis_angle", (axis, angle), out)
 
 
+@_dask.chunked(1)
 def to_axis_angle(q) -> tuple[np.ndarray, np.ndarray]:
     """``(axis (..., 3), angle (...))`` with the angle in [0, π] and a unit axis.
 
@@ -151,6 +157,7 @@ def to_matrix(q, out=None) -> np.ndarray:
     return apply("to_matrix", (q,), out)
 
 
+@_dask.chunked(2)
 def from_matrix(m, out=None) -> np.ndarray:
     """Unit quaternions (w ≥ 0) of rotation matrices (..., 3, 3), by Shepperd's method.
 
@@ -193,7 +200,7 @@ def from_rpy(roll, pitch=None, yaw=None, out=None) -> np.ndarray:
     ``from_rpy(to_rpy(q))`` round-trips a batch.
     """
     if pitch is None and yaw is None:
-        angles = np.asarray(roll)
+        angles = roll if _dask.found((roll,)) else np.asarray(roll)
         if angles.shape[-1:] != (3,):
             raise ValueError(
                 "from_rpy(): a single argument must have shape (..., 3), (roll, pitch, yaw); "
@@ -205,6 +212,7 @@ def from_rpy(roll, pitch=None, yaw=None, out=None) -> np.ndarray:
     return apply("from_rpy", (roll, pitch, yaw), out)
 
 
+@_dask.chunked(1)
 def to_rpy(q, out=None) -> np.ndarray:
     """``(roll, pitch, yaw)`` (..., 3) with ``from_rpy(to_rpy(q))`` the same rotation as ``q``.
 
@@ -231,6 +239,7 @@ def to_rpy(q, out=None) -> np.ndarray:
     return target
 
 
+@_dask.chunked(1, 1, 0)
 def slerp(q0, q1, t, out=None) -> np.ndarray:
     """Spherical linear interpolation along the shortest path from ``q0`` (t=0) to ``q1`` (t=1).
 
@@ -263,6 +272,7 @@ def _store(function: str, result: np.ndarray, out) -> np.ndarray:
     return target
 
 
+@_dask.chunked(1)
 def to_xyzw(q) -> np.ndarray:
     """``(w, x, y, z)`` → ``(x, y, z, w)``, the order of tf, scipy and geometry_msgs."""
     (array,), _, _ = prepare("to_xyzw", "conjugate", (q,))
@@ -270,6 +280,7 @@ def to_xyzw(q) -> np.ndarray:
     return np.roll(array, -1, axis=-1)
 
 
+@_dask.chunked(1)
 def from_xyzw(q) -> np.ndarray:
     """``(x, y, z, w)`` → ``(w, x, y, z)``."""
     (array,), _, _ = prepare("from_xyzw", "conjugate", (q,))

@@ -1,0 +1,181 @@
+"""Dask arrays in the batched API: one kernel call per chunk, computed lazily.
+
+Any batched function given a Dask array (as any argument; NumPy arrays and lists may be
+mixed in and broadcast against it) returns a lazy Dask array — a tuple of them for
+``to_axis_angle`` — without computing anything. Conventions:
+
+- chunks along the leading (batch) axes are kept: one chunk is one call of the NumPy
+  function, so one kernel call; arguments chunked differently are aligned by Dask
+  (``unify_chunks``: the common refinement of their chunk boundaries);
+- the component axes (the last one, the last two for matrices) are never split: an
+  argument chunked along them is rechunked to one chunk there first, which merges at most
+  a few numbers per row — cheap and always correct, so it is done rather than refused;
+- ``out=`` is refused (ValueError): the result is lazy, store it with ``dask.array.store``
+  or ``compute()`` it;
+- shape errors are raised at once; inf, NaN and zeros are found when a chunk is computed,
+  as a ValueError naming the argument and the index *within that chunk*.
+
+Dask is imported only when an argument already is a Dask array (:func:`found` looks in
+``sys.modules``), so ``import quatlearn`` and every NumPy call stay free of it. Install
+it with ``pip install quatlearn[dask]``.
+
+Hooks: :mod:`quatlearn._batched` hands any call with a Dask argument here from its
+general path (the NumPy short path never looks); functions made of several steps are
+wrapped whole with :func:`chunked` — one line each::
+
+    @chunked(1, 0)          # q: one component axis, dt: none
+    def exp(q, dt, out=None): ...
+"""
+
+from __future__ import annotations
+
+import functools
+import inspect
+import math
+import sys
+from collections.abc import Callable, Iterable
+
+import numpy as np
+
+
+def found(values: Iterable) -> bool:
+    """Whether any of ``values`` is a Dask array (False without importing dask)."""
+    array = sys.modules.get("dask.array")
+    if array is None:  # nothing can be a Dask array before dask.array is imported
+        return False
+    return any(isinstance(value, array.Array) for value in values)
+
+
+def _components(value, core: int) -> tuple[int, ...]:
+    return tuple(value.shape[max(value.ndim - core, 0):]) if core else ()
+
+
+def _as_dask_operand(function: str, name: str, value, core: int):
+    """A Dask array as it is but rechunked whole along its component axes; anything else
+    as a NumPy array of real numbers. Component shapes are checked against the generated
+    signature table where it knows ``name``."""
+    import dask.array as da
+
+    from ._generated.signatures import ARGUMENTS
+
+    if isinstance(value, da.Array):
+        split = {axis: -1 for axis in range(max(value.ndim - core, 0), value.ndim)
+                 if len(value.chunks[axis]) > 1}
+        value = value.rechunk(split) if split else value
+    else:
+        value = np.asarray(value)
+    if value.dtype.kind not in "fiu":
+        raise ValueError(f"{function}(): {name} must hold real numbers; got dtype {value.dtype}")
+    known = ARGUMENTS.get(name)
+    if known is not None and len(known[1]) == core and (
+            value.ndim < core or _components(value, core) != known[1]):
+        raise ValueError(f"{function}(): {name} must have shape {known[3]}; got {value.shape}")
+    return value
+
+
+def map_chunks(function: str, compute: Callable, names: tuple[str, ...], arguments: tuple,
+               cores: tuple[int, ...], out=None):
+    """``compute`` (the NumPy function, picklable) once per chunk of ``arguments``.
+
+    ``names`` name the arguments in messages; ``cores[k]``: how many trailing axes of
+    argument ``k`` are components (0 for numbers, 1 for quaternions and vectors, 2 for
+    matrices). Returns a Dask array, or a tuple of them when ``compute`` returns a tuple.
+    """
+    import dask.array as da
+
+    if out is not None:
+        raise ValueError(
+            f"{function}(): out= cannot be used with Dask arrays; the result is a lazy Dask "
+            "array (write it with dask.array.store, or compute() it)"
+        )
+    arrays = [_as_dask_operand(function, name, value, core)
+              for name, value, core in zip(names, arguments, cores)]
+    leading = [a.shape[: max(a.ndim - core, 0)] for a, core in zip(arrays, cores)]
+    if not any(math.isnan(n) for shape in leading for n in shape):  # unknown chunk sizes
+        try:
+            np.broadcast_shapes(*leading)
+        except ValueError:
+            described = ", ".join(f"{n} {a.shape}" for n, a in zip(names, arrays))
+            raise ValueError(f"{function}(): shapes do not broadcast: {described}") from None
+    # zero rows of each argument: the result's component shapes and dtypes, at no cost
+    result = compute(*[np.zeros((0,) + _components(a, core), a.dtype)
+                       for a, core in zip(arrays, cores)])
+    results = result if isinstance(result, tuple) else (result,)
+    arrays = _aligned(arrays, cores)
+    inputs = ",".join(f"({','.join(f'a{k}_{j}' for j in range(core))})"
+                      for k, core in enumerate(cores))
+    outputs = ",".join(f"({','.join(f'o{k}_{j}' for j in range(r.ndim - 1))})"
+                       for k, r in enumerate(results))
+    sizes = {f"o{k}_{j}": n for k, r in enumerate(results) for j, n in enumerate(r.shape[1:])}
+    dtypes = [r.dtype for r in results]
+    return da.apply_gufunc(
+        compute, f"{inputs}->{outputs}", *arrays,
+        output_dtypes=dtypes if isinstance(result, tuple) else dtypes[0],
+        output_sizes=sizes, allow_rechunk=False, vectorize=False,
+    )
+
+
+def _aligned(arrays: list, cores: tuple[int, ...]) -> list:
+    """Dask arrays whose leading (broadcast, right-aligned) axes share chunk boundaries:
+    NumPy operands become Dask arrays chunked like the others, and differently chunked
+    Dask operands meet at the common refinement (Dask's ``unify_chunks``)."""
+    import dask.array as da
+    from dask.array.core import unify_chunks
+
+    depth = max(a.ndim - core for a, core in zip(arrays, cores))
+    pairs = []
+    for k, (a, core) in enumerate(zip(arrays, cores)):
+        leading = [f"l{axis}" for axis in range(depth - (a.ndim - core), depth)]
+        pairs += [da.asarray(a), tuple(leading + [f"c{k}_{j}" for j in range(core)])]
+    return list(unify_chunks(*pairs)[1])
+
+
+class Chunks:
+    """``function`` called once per chunk, picklable (for workers in other processes); a
+    ValueError from a chunk says that its index counts within that chunk."""
+
+    def __init__(self, function: Callable):
+        self.function = function
+
+    def __call__(self, *chunks):
+        try:
+            return self.function(*chunks)
+        except ValueError as error:
+            raise ValueError(f"{error} (an index within one chunk of the Dask array)") from None
+
+
+class Kernel(Chunks):
+    """``apply(function, chunks, kernel=kernel, names=names)`` once per chunk."""
+
+    def __init__(self, function: str, kernel: str, names: tuple[str, ...] | None):
+        super().__init__(functools.partial(_apply, function, kernel=kernel, names=names))
+
+
+def _apply(function: str, *chunks, kernel: str, names):
+    from ._batched import apply
+
+    return apply(function, chunks, kernel=kernel, names=names)
+
+
+def chunked(*cores: int) -> Callable:
+    """Decorate a NumPy function of several steps so that Dask arguments are mapped over
+    chunks of it (``cores`` as for :func:`map_chunks`, one per leading parameter, in
+    order; an ``out`` argument is refused with them). Without a Dask argument the call
+    goes straight through."""
+
+    def decorate(function: Callable) -> Callable:
+        signature = inspect.signature(function)
+        names = tuple(signature.parameters)[: len(cores)]
+
+        @functools.wraps(function)
+        def wrapper(*arguments, **keywords):
+            if not (found(arguments) or (keywords and found(keywords.values()))):
+                return function(*arguments, **keywords)
+            bound = signature.bind(*arguments, **keywords)
+            values = tuple(bound.arguments[name] for name in names)
+            return map_chunks(function.__name__, Chunks(wrapper), names, values, cores,
+                              bound.arguments.get("out"))
+
+        return wrapper
+
+    return decorate
