@@ -33,7 +33,7 @@ def graders():
         grader.close()
 
 
-def test_there_are_six_sets_one_per_slide_group():
+def test_there_are_seven_sets_six_for_the_slide_groups_and_one_beyond():
     assert SETS == ["01-fundamentals", "02-product-matrix-inverse", "03-rotation",
                     "04-rotation-matrix", "05-rpy", "06-tf-messages", "07-orientation-over-time"]
 
