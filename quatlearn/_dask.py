@@ -134,8 +134,9 @@ class Chunks:
     """``function`` called once per chunk, picklable (for workers in other processes); a
     ValueError from a chunk says that its index counts within that chunk."""
 
-    def __init__(self, function: Callable):
+    def __init__(self, function: Callable, name: str | None = None):
         self.function = function
+        self.__name__ = name or function.__name__  # Dask names its tasks after it
 
     def __call__(self, *chunks):
         try:
@@ -148,7 +149,8 @@ class Kernel(Chunks):
     """``apply(function, chunks, kernel=kernel, names=names)`` once per chunk."""
 
     def __init__(self, function: str, kernel: str, names: tuple[str, ...] | None):
-        super().__init__(functools.partial(_apply, function, kernel=kernel, names=names))
+        super().__init__(functools.partial(_apply, function, kernel=kernel, names=names),
+                         f"{function}" if kernel == function else f"{function}-{kernel}")
 
 
 def _apply(function: str, *chunks, kernel: str, names):
