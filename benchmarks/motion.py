@@ -4,6 +4,7 @@ numpy-quaternion loop (``q * exp(ω Δt/2)`` per step, quaternion dtype).
 
     .venv/bin/python benchmarks/motion.py            # about 30 s
     .venv/bin/python benchmarks/motion.py --quick    # smaller sizes, a smoke run
+    .venv/bin/python benchmarks/motion.py --first-call  # seconds to a first integrate, fresh processes
 
 Cases: one trajectory of 1e6 steps, and 1e3 trajectories × 1e3 steps. Each number is the
 median of ``--repeats`` runs (after one warm-up run, which compiles the Numba scan). The
@@ -15,6 +16,7 @@ from __future__ import annotations
 
 import argparse
 import statistics
+import subprocess
 import sys
 import time
 from pathlib import Path
@@ -66,6 +68,30 @@ def _numpy_quaternion(q0, omega, dt):
     return run
 
 
+#: a fresh process's first integrate of each method (the Numba scans load from the disk cache)
+FIRST_CALL = """
+import time
+import numpy as np
+from quatlearn import motion
+for method in motion.METHODS:
+    start = time.perf_counter()
+    motion.integrate(np.array([1.0, 0, 0, 0]), np.full((10, 3), 0.1), 0.01, method=method)
+    print(f"{method} {time.perf_counter() - start:.2f}")
+"""
+
+
+def first_calls(processes: int) -> None:
+    """Seconds to the first integrate per method in ``processes`` fresh processes, one after
+    the other: the first may compile (and fill Numba's cache), the others should load."""
+    print("| process | " + " | ".join(f"first {m} (s)" for m in motion.METHODS) + " |")
+    print("|---|" + "---|" * len(motion.METHODS))
+    for k in range(processes):
+        done = subprocess.run([sys.executable, "-c", FIRST_CALL], capture_output=True, text=True, check=True,
+                              cwd=Path(__file__).resolve().parents[1])
+        seconds = dict(line.split() for line in done.stdout.splitlines())
+        print(f"| {k + 1} | " + " | ".join(seconds[m] for m in motion.METHODS) + " |", flush=True)
+
+
 CONTENDERS = {
     "quatlearn exact": _ours("exact"),
     "quatlearn euler": _ours("euler"),
@@ -80,7 +106,12 @@ def main(argv=None) -> int:
     parser.add_argument("--quick", action="store_true", help="1e4 steps and 100 x 100: a smoke run")
     parser.add_argument("--repeats", type=int, default=3)
     parser.add_argument("--loop-steps", type=int, default=20_000, help="prefix timed for the peers' loops")
+    parser.add_argument("--first-call", type=int, nargs="?", const=2, metavar="PROCESSES",
+                        help="time the first integrate in fresh processes instead (default 2)")
     args = parser.parse_args(argv)
+    if args.first_call:
+        first_calls(args.first_call)
+        return 0
     long_steps, batch = (10_000, 100) if args.quick else (1_000_000, 1_000)
     rng = np.random.default_rng(0)
     cases = [(f"1 trajectory x {long_steps:.0e} steps", rng.normal(size=(long_steps, 3)),

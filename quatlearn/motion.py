@@ -49,10 +49,10 @@ def _numpy():
 
 
 @lru_cache(maxsize=1)
-def _numba():
-    from ._generated.motion import motion_numba
+def _scans():
+    from ._generated.motion import motion_scan
 
-    return motion_numba
+    return motion_scan
 
 
 # -- argument checks -------------------------------------------------------------------------------
@@ -300,7 +300,9 @@ def integrate(q0, omega, dt, method: str = "exact", frame: str = "body", renorma
     if dt.shape[-1] != count:
         raise ValueError(f"{function}(): dt has {dt.shape[-1]} steps, omega {count}")
     n = math.prod(leading)
-    rows = [np.ascontiguousarray(np.broadcast_to(a, leading + a.shape[-k:]), dtype=np.float64)
+    # writeable C-contiguous float64 rows: one type signature per scan, so Numba's disk cache
+    # serves every call (a read-only broadcast view would be another signature, compiled anew)
+    rows = [np.require(np.broadcast_to(a, leading + a.shape[-k:]), np.float64, ("C", "W"))
             .reshape((n,) + a.shape[-k:]) for a, k in ((q0, 1), (start, 2), (mid, 2), (end, 2), (dt, 1))]
     q_rows, w0, w1, w2, h = rows
     if method == "exact":
@@ -312,7 +314,7 @@ def integrate(q0, omega, dt, method: str = "exact", frame: str = "body", renorma
     out = np.empty((n, count + 1, 4))
     kernel = f"{'exact_step' if method == 'exact' else method + '_step'}{'_world' if frame == 'world' else ''}"
     if _backend.name() == "numba":
-        _scan(kernel, renormalize)(q_rows, w0, w1, w2, h, out)
+        getattr(_scans(), kernel + "_scan")(q_rows, w0, w1, w2, h, renormalize, out)
     else:
         _scan_numpy(getattr(_numpy(), kernel), method, renormalize, q_rows, w0, w1, w2, h, out)
     return out.reshape(leading + (count + 1, 4)).astype(dtype, copy=False)
@@ -327,36 +329,6 @@ def _scan_numpy(kernel, method, renormalize, q, w0, w1, w2, h, out):
             out[:, k + 1] = kernel(out[:, k], w0[:, k], h[:, k])
         if renormalize:
             out[:, k + 1] = _numpy().normalized(out[:, k + 1])
-
-
-@lru_cache(maxsize=None)
-def _scan(kernel: str, renormalize: bool):
-    """A compiled sequential scan calling the generated step kernel ``kernel`` once per step.
-
-    The generated kernels are compiled again here with ``inline="always"`` (their own Python
-    source, unchanged): inlined, a step costs about half of a call to the cached kernel."""
-    from numba import njit
-
-    def inlined(name):
-        return njit(inline="always", error_model="numpy")(getattr(_numba(), name + "_serial").py_func)
-
-    step, normalized = inlined(kernel), inlined("normalized")
-    rk4 = kernel.startswith("rk4")
-
-    @njit(cache=False)
-    def scan(q, w0, w1, w2, h, out):
-        for n in range(q.shape[0]):
-            out[n, 0, :] = q[n]
-            for k in range(w0.shape[1]):
-                if rk4:
-                    step(out[n, k], w0[n, k], w1[n, k], w2[n, k], h[n, k:k + 1], out[n, k + 1])
-                else:
-                    step(out[n, k], w0[n, k], h[n, k:k + 1], out[n, k + 1])
-                if renormalize:
-                    normalized(out[n, k + 1], out[n, k + 1])  # reads the row before writing it
-        return 0
-
-    return scan
 
 
 # -- angular velocity -------------------------------------------------------------------------------

@@ -167,3 +167,22 @@ def test_angular_velocity_takes_the_shorter_turn_and_checks_dt():
     assert np.allclose(motion.angular_velocity(q1, -np.asarray(q2), 2.0), [0, 0, -0.25 * np.pi])
     with pytest.raises(ValueError, match=r"angular_velocity\(\): dt must be > 0"):
         motion.angular_velocity(q1, q2, 0.0)
+
+
+def test_a_second_process_loads_the_scan_from_numbas_disk_cache():
+    """The scans are a generated module's functions with cache=True (not built at run time)."""
+    import os
+    import subprocess
+    import sys
+
+    pytest.importorskip("numba")
+    motion.integrate(np.array([1.0, 0, 0, 0]), np.full((3, 3), 0.1), 0.01)  # compiled or loaded
+    probe = ("import numpy as np\nfrom quatlearn import motion\nfrom quatlearn._generated.motion import motion_scan\n"
+             "motion.integrate(np.array([1.0, 0, 0, 0]), np.full((3, 3), 0.1), 0.01)\n"
+             "stats = motion_scan.exact_step_scan.stats\n"
+             "print(sum(stats.cache_hits.values()), sum(stats.cache_misses.values()))")
+    done = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, timeout=600,
+                          env={**os.environ, "QUATLEARN_BACKEND": "numba"})
+    assert done.returncode == 0, done.stderr[-2000:]
+    hits, misses = map(int, done.stdout.split())
+    assert (hits, misses) == (1, 0)

@@ -138,7 +138,9 @@ finite = st.floats(-50, 50, allow_nan=False, allow_infinity=False)
 def test_exp_of_log_is_q(q):
     q = np.array(q)
     back = motion.exp(motion.log(q))
-    assert np.allclose(back, q, rtol=1e-12, atol=1e-12 * np.abs(q).max())
+    # atol: relative to the largest component, and a few of the smallest subnormal's steps, which
+    # is all a subnormal q (hypothesis found 2.2e-313) can be rounded to
+    assert np.allclose(back, q, rtol=1e-12, atol=1e-12 * np.abs(q).max() + 4 * 5e-324)
 
 
 @settings(deadline=None, max_examples=200)
