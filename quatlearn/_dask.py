@@ -32,6 +32,7 @@ from __future__ import annotations
 import functools
 import inspect
 import math
+import operator
 import sys
 from collections.abc import Callable, Iterable
 
@@ -101,33 +102,42 @@ def map_chunks(function: str, compute: Callable, names: tuple[str, ...], argumen
     result = compute(*[np.zeros((0,) + _components(a, core), a.dtype)
                        for a, core in zip(arrays, cores)])
     results = result if isinstance(result, tuple) else (result,)
-    arrays = _aligned(arrays, cores)
-    inputs = ",".join(f"({','.join(f'a{k}_{j}' for j in range(core))})"
-                      for k, core in enumerate(cores))
-    outputs = ",".join(f"({','.join(f'o{k}_{j}' for j in range(r.ndim - 1))})"
-                       for k, r in enumerate(results))
-    sizes = {f"o{k}_{j}": n for k, r in enumerate(results) for j, n in enumerate(r.shape[1:])}
-    dtypes = [r.dtype for r in results]
-    return da.apply_gufunc(
-        compute, f"{inputs}->{outputs}", *arrays,
-        output_dtypes=dtypes if isinstance(result, tuple) else dtypes[0],
-        output_sizes=sizes, allow_rechunk=False, vectorize=False,
-    )
+    return _blockwise(compute, arrays, cores, results, isinstance(result, tuple))
 
 
-def _aligned(arrays: list, cores: tuple[int, ...]) -> list:
-    """Dask arrays whose leading (broadcast, right-aligned) axes share chunk boundaries:
-    NumPy operands become Dask arrays chunked like the others, and differently chunked
-    Dask operands meet at the common refinement (Dask's ``unify_chunks``)."""
+def _blockwise(compute: Callable, arrays: list, cores: tuple[int, ...], results: tuple,
+               several: bool):
+    """The Dask graph: one ``compute`` task per block of the broadcast leading axes.
+
+    Leading axes are aligned from the right (NumPy broadcasting) and chunked alike by Dask
+    (``unify_chunks``: the common refinement of the arguments' chunk boundaries; NumPy
+    operands are cut to match). Blocks are passed as they are (``concatenate=False``: no
+    copy), each component axis in one block, which :class:`Chunks` unwraps. ``results``:
+    zero-row results of ``compute``, for the output shapes and dtypes.
+    """
     import dask.array as da
-    from dask.array.core import unify_chunks
 
     depth = max(a.ndim - core for a, core in zip(arrays, cores))
+    leading = tuple(f"l{axis}" for axis in range(depth))
     pairs = []
     for k, (a, core) in enumerate(zip(arrays, cores)):
-        leading = [f"l{axis}" for axis in range(depth - (a.ndim - core), depth)]
-        pairs += [da.asarray(a), tuple(leading + [f"c{k}_{j}" for j in range(core)])]
-    return list(unify_chunks(*pairs)[1])
+        pairs += [da.asarray(a), leading[depth - (a.ndim - core):] + tuple(f"c{k}_{j}" for j in range(core))]
+    if not several:
+        (r,) = results
+        components = tuple(f"o{j}" for j in range(r.ndim - 1))
+        return da.blockwise(compute, leading + components, *pairs, concatenate=False,
+                            new_axes=dict(zip(components, r.shape[1:])), dtype=r.dtype,
+                            meta=np.empty((0,) * (r.ndim - 1 + depth), r.dtype),
+                            name=f"{compute.__name__}-{da.core.tokenize(compute, *pairs)}")
+    tuples = da.blockwise(compute, leading, *pairs, concatenate=False, dtype=object,
+                          meta=np.empty((0,) * depth, object),
+                          name=f"{compute.__name__}-{da.core.tokenize(compute, *pairs)}")
+    return tuple(
+        tuples.map_blocks(operator.getitem, k, dtype=r.dtype,
+                          chunks=tuples.chunks + tuple((n,) for n in r.shape[1:]),
+                          new_axis=list(range(depth, depth + r.ndim - 1)),
+                          meta=np.empty((0,) * (depth + r.ndim - 1), r.dtype))
+        for k, r in enumerate(results))
 
 
 class Chunks:
@@ -138,7 +148,12 @@ class Chunks:
         self.function = function
         self.__name__ = name or function.__name__  # Dask names its tasks after it
 
-    def __call__(self, *chunks):
+    def __call__(self, *blocks):
+        chunks = []
+        for block in blocks:
+            while isinstance(block, list):  # one block per component axis (see _blockwise)
+                (block,) = block
+            chunks.append(block)
         try:
             return self.function(*chunks)
         except ValueError as error:
