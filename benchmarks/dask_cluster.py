@@ -297,3 +297,30 @@ def main(argv: list[str] | None = None) -> int:
 
 if __name__ == "__main__":
     sys.exit(main())
+
+
+def dask_targets(stored: dict | None) -> list:
+    """Targets rows from the numbers stored in the Dask section (``n/a`` without one)."""
+    from targets import Target
+
+    wall_goal = f"≤ {WALL_FACTOR:g}× the direct in-process call, per row"
+    share_goal = f"≤ {FIXED_SHARE:.0%} of a {CHUNK_GOAL_ROWS:.0e}-row chunk's time"
+    if not stored:
+        missing = "not measured (python benchmarks/dask_cluster.py)"
+        return [Target("Dask multiply, best layout", wall_goal, missing, "n/a"),
+                Target("Dask fixed cost per chunk", share_goal, missing, "n/a")]
+    best = min(stored["layouts"], key=lambda r: r["seconds"])
+    direct_ns, fit = stored["direct"]["ns_per_row"], stored["sweep"]
+    ratio = best["ns_per_row"] / direct_ns
+    wall = Target(
+        f"Dask multiply N={best['n']:.0e}, best layout", wall_goal,
+        f"{ratio:.2g}× ({best['ns_per_row']:.3g} ns/row on {best['workers']} worker(s) × "
+        f"{best['threads']} thread(s), chunks of {best['chunk']:.0e}; direct {direct_ns:.3g} ns/row)",
+        "PASS" if ratio <= WALL_FACTOR else "MISS")
+    chunk_s = fit["fixed_s"] + CHUNK_GOAL_ROWS * fit["per_row_ns"] * 1e-9
+    share = fit["fixed_s"] / chunk_s
+    fixed = Target(
+        "Dask fixed cost per chunk", share_goal,
+        f"{share:.1%} ({fit['fixed_s'] * 1e6:.0f} µs fixed + {fit['per_row_ns']:.3g} ns/row)",
+        "PASS" if share <= FIXED_SHARE else "MISS")
+    return [wall, fixed]

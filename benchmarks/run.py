@@ -28,8 +28,11 @@ sys.path.insert(0, str(HERE))
 
 import machine
 import startup
-from batched import Row
+from batched import Row, small_batch_targets
 from cases import OPERATIONS
+from dask_cluster import dask_targets
+from dask_cluster import existing_section as dask_section
+from dask_cluster import stored_results as dask_results
 from peers import PEERS
 from report import render
 from scalar import LIBRARIES, SCALAR_OPS
@@ -255,8 +258,10 @@ def check_targets(results: dict) -> list[dict]:
     gb = results["bandwidth"]["gb_per_s"]
     found = (
         batched_targets(results["batched"], gb, [p for p in PEERS])
+        + small_batch_targets(results["batched"], [p for p in PEERS], results["ops"])
         + scalar_targets(results["scalar"])
         + startup_targets(results["imports"], results["first_call"])
+        + dask_targets(results.get("dask"))
     )
     return [asdict(t) for t in found]
 
@@ -282,6 +287,7 @@ def main(argv: list[str] | None = None) -> int:
     load = machine.LoadMeter.start()
     results = measure(args, profile, started)
     results["machine"]["foreign_cores"] = load.foreign_cores()
+    results["dask"] = dask_results(args.out)  # measured by dask_cluster.py, kept in the report
     results["targets"] = check_targets(results)
     results["mode"] = "quick" if args.quick else "full"
     if args.sizes or args.budget or args.ops != list(OPERATIONS):
@@ -292,9 +298,9 @@ def main(argv: list[str] | None = None) -> int:
     text = render(results)
     from accuracy import existing_section  # the Accuracy section is accuracy.py's: keep it
 
-    kept = existing_section(args.out)
+    kept = [section for section in (dask_section(args.out), existing_section(args.out)) if section]
     args.out.parent.mkdir(parents=True, exist_ok=True)
-    args.out.write_text(text + ("\n" + kept + "\n" if kept else ""))
+    args.out.write_text(text + "".join("\n" + section.rstrip("\n") + "\n" for section in kept))
     if args.json:
         args.json.write_text(json.dumps(results, indent=1))
     print(text)

@@ -82,8 +82,6 @@ def map_chunks(function: str, compute: Callable, names: tuple[str, ...], argumen
     argument ``k`` are components (0 for numbers, 1 for quaternions and vectors, 2 for
     matrices). Returns a Dask array, or a tuple of them when ``compute`` returns a tuple.
     """
-    import dask.array as da
-
     if out is not None:
         raise ValueError(
             f"{function}(): out= cannot be used with Dask arrays; the result is a lazy Dask "
