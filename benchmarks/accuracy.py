@@ -15,7 +15,13 @@ in its code, in mpmath: ``from_matrix`` takes Shepperd's branch with the largest
 (−π, π]; ``slerp`` normalises, flips ``q1`` where the exact dot product is negative and
 evaluates the slerp formula (its small-angle limit ``q0`` where Ω = 0) — never quatlearn's
 linear approximation below ``SLERP_LINEAR_BELOW``; ``to_axis_angle`` and ``canonical`` take
-the sign with the first non-zero component positive.
+the sign with the first non-zero component positive. Orientation over time (``quatlearn.motion``)
+is held to its derivation results the same way (``exp-map``, ``log-map``, ``integration``,
+``euler-rates``; ``angular_velocity`` as ``angular-velocity`` states it, r(q₁* q₂)/Δt of the
+exact product): ``to_rotvec`` and ``angular_velocity`` take the sign with w ≥ 0 of the exact
+quaternion, a real q's logarithm has the vector part 0 (w > 0) or π about x (w < 0), ``exp``
+of a real q is e^w, and ``integrate`` is measured on one exact step (a path of T steps only
+repeats it; its error is that of the step kernel, q exp(ω Δt/2)).
 
 **The error of one result**, in ulps, for a result with components ``g_i`` and exact values
 ``e_i`` (the whole output: 4 components of a quaternion, 9 of a matrix, 3 angles):
@@ -188,6 +194,96 @@ def exact_canonical(q) -> list[list]:
     return [_canonical_mp(_mp(q))]
 
 
+@lru_cache(maxsize=None)
+def _derived(derivation: str, key: str, names: tuple[str, ...]) -> Callable[..., list]:
+    """Derivation result ``key`` of ``derivation`` lambdified for mpmath, its symbols in the
+    order of ``names`` (for the motion functions, which the codegen specs do not list)."""
+    import sympy as sp
+
+    from quatlearn import derive
+
+    value = derive.get(derivation).results[key]
+    found = {s.name: s for s in value.free_symbols}
+    if set(found) - set(names):
+        raise KeyError(f"{derivation} {key} has symbols {sorted(set(found) - set(names))} beyond {names}")
+    expressions = list(value) if isinstance(value, sp.MatrixBase) else [value]
+    return sp.lambdify([found.get(n, sp.Symbol(n)) for n in names], expressions, modules="mpmath")
+
+
+_Q = ("w", "x", "y", "z")
+
+
+@lru_cache(maxsize=None)
+def _quaternion_exp() -> Callable[..., list]:
+    """exp(q) = e^w exp((0, v)): exp-map's exponential of a pure quaternion times e^w (the
+    composition quatlearn's table generates its ``quaternion_exp`` from)."""
+    import sympy as sp
+
+    from quatlearn.derive.exp_map import exponential_of_pure
+
+    w, *v = sp.symbols("w x y z", real=True)
+    return sp.lambdify([w, *v], list(sp.exp(w) * exponential_of_pure(sp.Matrix(v))), modules="mpmath")
+
+
+def exact_exp(q) -> list[list]:
+    w, *v = _mp(q)
+    if not any(v):
+        return [[mpmath.exp(w), MPF(0), MPF(0), MPF(0)]]
+    return [_quaternion_exp()(w, *v)]
+
+
+def exact_log(q) -> list[list]:
+    """log q; a real q has the vector part 0 (w > 0) or π about x (w < 0), as quatlearn defines."""
+    w, *v = _mp(q)
+    if not any(v):
+        return [[mpmath.log(abs(w)), mpmath.pi if w < 0 else MPF(0), MPF(0), MPF(0)]]
+    return [_derived("log-map", "log", _Q)(w, *v)]
+
+
+def _rotation_vector_mp(q: list) -> list:
+    """r(q) of the sign with w ≥ 0 (``to_rotvec``'s canonical sign; w = 0: as it is)."""
+    q = [-c for c in q] if q[0] < 0 else q
+    if not any(q[1:]):
+        return [MPF(0)] * 3
+    return _derived("log-map", "rotation_vector", _Q)(*q)
+
+
+def exact_from_rotvec(r) -> list[list]:
+    r = _mp(r)
+    if not any(r):
+        return [[MPF(1), MPF(0), MPF(0), MPF(0)]]
+    return [_derived("exp-map", "quaternion", ("r_x", "r_y", "r_z"))(*r)]
+
+
+def exact_angular_velocity(q1, q2, dt) -> list[list]:
+    """'angular-velocity''s r(q1* q2)/Δt, of the sign of q1* q2 with w ≥ 0 (exact product)."""
+    conjugate = np.asarray(q1, dtype=np.float64) * [1.0, -1.0, -1.0, -1.0]  # exact
+    relative = _exact("multiply", conjugate, q2)
+    return [[c / MPF(float(dt)) for c in _rotation_vector_mp(relative)]]
+
+
+def _times(matrix: list, vector: list) -> list:
+    return [sum(matrix[3 * i + j] * vector[j] for j in range(3)) for i in range(3)]
+
+
+def exact_rpy_rates_to_omega(rpy, rates) -> list[list]:
+    matrix = _derived("euler-rates", "rates_to_body", ("phi", "theta", "psi"))(*_mp(rpy))
+    return [_times(matrix, _mp(rates))]
+
+
+def exact_omega_to_rpy_rates(rpy, omega) -> list[list]:
+    matrix = _derived("euler-rates", "body_to_rates", ("phi", "theta", "psi"))(*_mp(rpy))
+    return [_times(matrix, _mp(omega))]
+
+
+def exact_integrate_step(q, omega, dt) -> list[list]:
+    """One exact step q exp(ω Δt/2) ('integration''s exact_step; ω = 0 leaves q)."""
+    if not any(_mp(omega)):
+        return [_mp(q)]
+    names = (*_Q, "omega_x", "omega_y", "omega_z", "Delta_t")
+    return [_derived("integration", "exact_step", names)(*_mp(q), *_mp(omega), MPF(float(dt)))]
+
+
 EXACT: dict[str, Callable[..., list[list]]] = {
     "multiply": _one("multiply"),
     "conjugate": _one("conjugate"),
@@ -206,6 +302,14 @@ EXACT: dict[str, Callable[..., list[list]]] = {
     "slerp": exact_slerp,
     "to_xyzw": lambda q: [_mp(np.roll(q, -1))],
     "from_xyzw": lambda q: [_mp(np.roll(q, 1))],
+    "exp": exact_exp,
+    "log": exact_log,
+    "from_rotvec": exact_from_rotvec,
+    "to_rotvec": lambda q: [_rotation_vector_mp(_mp(q))],
+    "integrate": exact_integrate_step,
+    "angular_velocity": exact_angular_velocity,
+    "rpy_rates_to_omega": exact_rpy_rates_to_omega,
+    "omega_to_rpy_rates": exact_omega_to_rpy_rates,
 }
 
 
@@ -237,14 +341,15 @@ CLASSES = {
             "δ = 10^U(−10, −6) (closer to 180° the shorter way is decided by rounding)",
             functions=("multiply", "conjugate", "norm", "normalize", "inverse", "canonical",
                        "from_axis_angle", "to_axis_angle", "rotate", "to_matrix",
-                       "from_matrix", "from_rpy", "to_rpy", "slerp"),
+                       "from_matrix", "from_rpy", "to_rpy", "slerp", "exp", "log", "from_rotvec",
+                       "to_rotvec", "angular_velocity"),
         ),
         InputClass(
             "gimbal", "near gimbal lock",
             "pitch = ±(π/2 − δ), δ = 10^U(−16, −8) (one in ten δ = 0), roll and yaw uniform; "
             "the quaternions are the exact from_rpy of those angles, rounded",
             functions=("multiply", "normalize", "to_axis_angle", "rotate", "to_matrix",
-                       "from_matrix", "from_rpy", "to_rpy"),
+                       "from_matrix", "from_rpy", "to_rpy", "rpy_rates_to_omega"),
         ),
         InputClass(
             "tiny-angle", "tiny angles",
@@ -252,14 +357,17 @@ CLASSES = {
             "±10^U(−300, −8); slerp between q0 and ±(q0 turned by θ)",
             functions=("multiply", "normalize", "canonical", "from_axis_angle",
                        "to_axis_angle", "rotate", "to_matrix", "from_matrix", "from_rpy",
-                       "to_rpy", "slerp"),
+                       "to_rpy", "slerp", "exp", "log", "from_rotvec", "to_rotvec",
+                       "angular_velocity"),
         ),
         InputClass(
             "non-unit", "non-unit quaternions",
-            "Gaussian quaternions, vectors and axes times 10^U(−6, 6) per row",
+            "Gaussian quaternions, vectors and axes times 10^U(−6, 6) per row (rotation vectors "
+            "and rates are those vectors)",
             functions=("multiply", "conjugate", "norm", "normalize", "inverse", "canonical",
                        "from_axis_angle", "to_axis_angle", "rotate", "to_matrix", "to_rpy",
-                       "slerp", "to_xyzw", "from_xyzw"),
+                       "slerp", "to_xyzw", "from_xyzw", "log", "from_rotvec", "to_rotvec",
+                       "integrate", "angular_velocity"),
         ),
         InputClass(
             "extreme-scale", "extreme scales",
@@ -269,7 +377,22 @@ CLASSES = {
             "each times 10^U(−300, 300)",
             functions=("multiply", "conjugate", "norm", "normalize", "inverse", "canonical",
                        "from_axis_angle", "to_axis_angle", "rotate", "to_matrix", "to_rpy",
-                       "slerp", "to_xyzw", "from_xyzw"),
+                       "slerp", "to_xyzw", "from_xyzw", "log", "to_rotvec"),
+        ),
+        InputClass(
+            "rotation-vectors", "rotation vectors from 1e-300 to π",
+            "rotation vectors r = θ n, θ = 10^U(−300, log₁₀ π) about Gaussian axes, one in ten "
+            "θ = π exactly along ±x, ±y or ±z; the quaternions are the exact exp(r/2) rounded, "
+            "either sign, the θ = π rows exactly (0, ±n); integrate takes one exact step by "
+            "ω = r over Δt = 10^U(−3, 0)",
+            functions=("exp", "log", "from_rotvec", "to_rotvec", "integrate"),
+        ),
+        InputClass(
+            "rates-near-lock", "rates near gimbal lock",
+            "pitch = ±(π/2 − δ), δ = 10^U(−7.8, −1) (outside |cos pitch| < GIMBAL_LOCK_COS ≈ "
+            "1.5e-8, where omega_to_rpy_rates returns NaN by definition), roll and yaw uniform; "
+            "Gaussian rates and angular velocities",
+            functions=("rpy_rates_to_omega", "omega_to_rpy_rates"),
         ),
     )
 }
@@ -291,6 +414,9 @@ class Sample:
     q0: np.ndarray
     q1: np.ndarray
     m: np.ndarray = field(default_factory=lambda: np.zeros((0, 3, 3)))
+    r: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))  # rotation vectors
+    rates: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))  # roll, pitch, yaw rates
+    dt: np.ndarray = field(default_factory=lambda: np.zeros(0))  # time steps > 0
 
     @property
     def n(self) -> int:
@@ -343,10 +469,15 @@ def make_sample(key: str, n: int) -> Sample:
         "t": rng.uniform(0, 1, MAX_N),
         "u": rng.uniform(0, 1, (MAX_N, 8)),
         "signs": _signs(rng, (MAX_N, 4)),
+        # drawn after the others, so that adding them left those unchanged
+        "rates": rng.standard_normal((MAX_N, 3)), "dt": 10.0 ** rng.uniform(-3, 0, MAX_N),
+        "u_motion": rng.uniform(0, 1, (MAX_N, 4)), "k_motion": rng.integers(0, 3, MAX_N),
     }
     d = {name: value[:n] for name, value in draw.items()}
     u, signs = d["u"], d["signs"]
-    base = dict(v=d["v"], axis=d["axis"], angle=d["angle"], rpy=d["rpy"], t=d["t"])
+    unit_axis = d["axis"] / np.linalg.norm(d["axis"], axis=-1, keepdims=True)
+    base = dict(v=d["v"], axis=d["axis"], angle=d["angle"], rpy=d["rpy"], t=d["t"],
+                r=d["angle"][:, None] * unit_axis, rates=d["rates"], dt=d["dt"])
     if key == "random":
         q, p = d["unit_q"], d["unit_p"]
         return Sample(key, True, q=q, p=p, q0=q, q1=p, m=_matrices(q), **base)
@@ -362,7 +493,7 @@ def make_sample(key: str, n: int) -> Sample:
         rpy[:, 0] = signs[:, 2] * (np.pi - delta)
         rpy[:, 2] = signs[:, 3] * (np.pi - delta_p)
         return Sample(key, True, q=q, p=p, q0=d["unit_q"], q1=q1, m=_matrices(q),
-                      **{**base, "angle": near, "rpy": rpy})
+                      **{**base, "angle": near, "rpy": rpy, "r": near[:, None] * unit_axis})
     if key == "gimbal":
         def locked(column: int, sign_column: int) -> np.ndarray:
             delta = np.where(u[:, column] < 0.1, 0.0, 10.0 ** (-16 + 8 * u[:, column + 1]))
@@ -380,12 +511,14 @@ def make_sample(key: str, n: int) -> Sample:
         q1 = signs[:, 0:1] * _compose(d["unit_q"], p)
         rpy = signs[:, 1:4] * 10.0 ** (-300 + 292 * u[:, 2:5])
         return Sample(key, True, q=q, p=p, q0=d["unit_q"], q1=q1, m=_matrices(q),
-                      **{**base, "angle": signs[:, 0] * theta, "rpy": rpy})
+                      **{**base, "angle": signs[:, 0] * theta, "rpy": rpy,
+                         "r": (signs[:, 0] * theta)[:, None] * unit_axis})
     if key == "non-unit":
         scales = 10.0 ** (-6 + 12 * u[:, :4])
         q, p = d["normal_q"] * scales[:, :1], d["normal_p"] * scales[:, 1:2]
+        v = d["v"] * scales[:, 2:3]
         return Sample(key, False, q=q, p=p, q0=q, q1=p,
-                      **{**base, "v": d["v"] * scales[:, 2:3], "axis": d["axis"] * scales[:, 3:4]})
+                      **{**base, "v": v, "axis": d["axis"] * scales[:, 3:4], "r": v, "rates": v})
     if key == "extreme-scale":
         def mixed(values: np.ndarray, column: int) -> tuple[np.ndarray, np.ndarray]:
             """``values`` scaled, and each row's largest decimal exponent."""
@@ -405,6 +538,22 @@ def make_sample(key: str, n: int) -> Sample:
         q0 = d["unit_q"] * 10.0 ** (-300 + 600 * u[:, 6:7])
         q1 = d["unit_p"] * 10.0 ** (-300 + 600 * u[:, 7:8])
         return Sample(key, False, q=q, p=p, q0=q0, q1=q1, **{**base, "v": v, "axis": axis})
+    um = d["u_motion"]
+    if key == "rotation-vectors":
+        pi_rows = um[:, 0] < 0.1
+        theta = np.where(pi_rows, np.pi, 10.0 ** (-300 + (300 + np.log10(np.pi)) * um[:, 1]))
+        along = np.eye(3)[d["k_motion"]] * signs[:, :1]
+        r = theta[:, None] * np.where(pi_rows[:, None], along, unit_axis)
+        q = np.array([[float(c) for c in exact_from_rotvec(row)[0]] for row in r])
+        q[pi_rows] = np.concatenate([np.zeros((pi_rows.sum(), 1)), along[pi_rows]], axis=1)
+        q *= signs[:, 1:2]
+        return Sample(key, True, q=q, p=q, q0=q, q1=q, **{**base, "v": r, "r": r})
+    if key == "rates-near-lock":
+        delta = 10.0 ** (-7.8 + 6.8 * um[:, 2])
+        rpy = d["rpy"].copy()
+        rpy[:, 1] = signs[:, 0] * (np.pi / 2 - delta)
+        return Sample(key, True, q=d["unit_q"], p=d["unit_p"], q0=d["unit_q"], q1=d["unit_p"],
+                      **{**base, "rpy": rpy})
     raise AssertionError(f"make_sample(): class {key!r} has no inputs")  # CLASSES and this agree
 
 
@@ -422,6 +571,9 @@ ARGUMENTS = {
     "to_axis_angle": ("q",), "rotate": ("q", "v"), "to_matrix": ("q",), "from_matrix": ("m",),
     "from_rpy": ("rpy",), "to_rpy": ("q",), "slerp": ("q0", "q1", "t"),
     "to_xyzw": ("q",), "from_xyzw": ("q",),
+    "exp": ("q",), "log": ("q",), "from_rotvec": ("r",), "to_rotvec": ("q",),
+    "integrate": ("q", "v", "dt"), "angular_velocity": ("q0", "q1", "dt"),
+    "rpy_rates_to_omega": ("rpy", "rates"), "omega_to_rpy_rates": ("rpy", "v"),
 }
 
 
@@ -564,6 +716,7 @@ def _row(sample: Sample, name: str, i: int):
 
 OUTPUT_SIZES = {
     "norm": (1,), "to_axis_angle": (3, 1), "to_matrix": (9,), "rotate": (3,), "to_rpy": (3,),
+    "to_rotvec": (3,), "angular_velocity": (3,), "rpy_rates_to_omega": (3,), "omega_to_rpy_rates": (3,),
 }
 
 
@@ -571,16 +724,25 @@ def _axis_angle(axis, angle) -> list[np.ndarray]:
     return [axis, np.asarray(angle)[..., None]]
 
 
+def _motion_functions() -> tuple[str, ...]:
+    import quatlearn.motion as qm
+
+    return tuple(f for f in qm.__all__ if callable(getattr(qm, f)))
+
+
 def _quatlearn_calls() -> dict[str, Call]:
+    import quatlearn.motion as qm
     import quatlearn.numeric as qn
 
     def args(sample, name):
         return [getattr(sample, a) for a in ARGUMENTS[name]]
 
     calls = {}
-    for name in qn.__all__:
-        function = getattr(qn, name)
-        if name == "identity":
+    for name in (*qn.__all__, *_motion_functions()):
+        function = getattr(qn, name) if name in qn.__all__ else getattr(qm, name)
+        if name == "integrate":  # one exact step: the second of the T + 1 = 2 attitudes
+            calls[name] = Call(batched(lambda s, f=function: [f(s.q, s.v[:, None], s.dt[:, None])[:, 1]]))
+        elif name == "identity":
             calls[name] = Call(batched(lambda s, f=function: [f(s.n)]))
         elif name == "to_axis_angle":
             calls[name] = Call(batched(lambda s, f=function: _axis_angle(*f(s.q))))
@@ -599,6 +761,9 @@ def _scalar_calls() -> dict[str, Call]:
 
         def one(sample, i, f=function, k=name):
             arguments = [_row(sample, a, i) for a in ARGUMENTS[k]]
+            if k == "integrate":  # one exact step
+                q, omega, dt = arguments
+                return (f(q, [omega], dt)[1],)
             result = f(*arguments[0]) if k == "from_rpy" else f(*arguments)
             return result if k == "to_axis_angle" else (result,)
 
@@ -647,6 +812,9 @@ def _scipy_calls() -> dict[str, Call]:
                        '`R(q).as_euler("xyz")`'),
         "slerp": Call(per_row(slerp_one, (4,)), None, False,
                       "`Slerp([0, 1], [R(q0), R(q1)])(t)`, per pair"),
+        "from_rotvec": Call(batched(lambda s: [wxyz(Rotation.from_rotvec(s.r))]), "rotation", False,
+                            "`Rotation.from_rotvec(r)`"),
+        "to_rotvec": Call(batched(lambda s: [rot(s.q).as_rotvec()]), None, False, "`R(q).as_rotvec()`"),
     }
 
 
@@ -704,6 +872,8 @@ def _numpy_quaternion_calls() -> dict[str, Call]:
         "slerp": Call(batched(slerp), None, False,
                       "`np.slerp_vectorized(q0, ±q1, t)` on `np.normalized` inputs, sign of "
                       "q1 by the dot product (the library leaves both to the caller)"),
+        "exp": Call(batched(lambda s: [floats(np.exp(quats(s.q)))]), None, False, "`np.exp(q)`"),
+        "log": Call(batched(lambda s: [floats(np.log(quats(s.q)))]), None, False, "`np.log(q)`"),
     }
 
 
@@ -756,13 +926,12 @@ PEERS = ("scipy", "numpy-quaternion", "transforms3d")
 
 
 def public_functions() -> tuple[str, ...]:
-    """Every public function of ``quatlearn.numeric`` and ``quatlearn.scalar``, in API order,
-    but for orientation over time (``quatlearn.motion``), which is not measured here yet."""
-    import quatlearn.motion as qm
+    """Every public function of ``quatlearn.numeric``, ``quatlearn.motion`` and
+    ``quatlearn.scalar``, in API order."""
     import quatlearn.numeric as qn
     from quatlearn import scalar as qs
 
-    return tuple(f for f in dict.fromkeys([*qn.__all__, *qs.__all__]) if f not in qm.__all__)
+    return tuple(dict.fromkeys([*qn.__all__, *_motion_functions(), *qs.__all__]))
 
 
 def functions_of(key: str) -> tuple[str, ...]:
@@ -955,6 +1124,11 @@ PEER_NOTES = (
     "the identity (tiny angles become 0).",
     "- transforms3d's `qinverse` divides the conjugate by ‖q‖, not ‖q‖² (the slide-7 erratum), "
     "so it is right only for unit quaternions.",
+    "- At a turn by exactly π (w = 0) ±π n are the same rotation: scipy's `as_rotvec` makes the "
+    "axis's first non-zero component positive, quatlearn's `to_rotvec` keeps the sign of v (it "
+    "reads w = 0 as +0), so those rows differ by 2π n: scipy's to_rotvec maximum on rotation vectors.",
+    "- numpy-quaternion's `np.log` returns a zero vector part for a tiny one (log((1, 1e-100, 0, 0)) "
+    "= 0, hence its tiny-angle rows) and squares the components for the norm (inf at extreme scales).",
     "- Peers that take a rotation vector (`from_rotvec`, `from_rotation_vector`) get "
     "angle · axis/‖axis‖ computed in float64, so their from_axis_angle errors include that "
     "rounding (and its overflow at extreme scales).",

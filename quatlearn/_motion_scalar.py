@@ -86,8 +86,8 @@ def _split_kernel(name: str, q, *extra):
     """``<name>`` through the kernels' valid regions (see quatlearn.motion._split_kernel)."""
     w, v = q[0], q[1:]
     vmax = max(abs(c) for c in v)
-    if w > 0:
-        scaled, _ = _scaled(q, max(w, vmax))
+    if w > 0 and w >= vmax:  # else a tiny w could round to 0 in the scaling
+        scaled, _ = _scaled(q, w)
         return getattr(_kernels, name)(scaled[0], scaled[1:], *extra)
     scaled, _ = _scaled(q, vmax)
     if vmax == 0:  # a negative real: π about x, the limit of (w, ε, 0, 0) as ε → 0+

@@ -143,21 +143,22 @@ def exp(q, out=None) -> np.ndarray:
 def _split_kernel(name: str, q: np.ndarray, *extra) -> np.ndarray:
     """``<name>`` of non-zero float64 quaternions through the kernels' valid regions.
 
-    Rows with w > 0 are scaled (exactly, by a power of two) to max |component| ∈ [1/2, 1) and
-    go to the kernel with the derived Taylor branch: below its threshold on s = ‖v‖, w ∈ [1/2, 1).
-    Rows with w ≤ 0 are scaled to max |v| ∈ [1/2, 1) and go to ``<name>_wide`` (atan2, no
-    branch). Neither scale changes the result (atan2(s, w) and v/s are scale-invariant). A
+    Rows with w > 0 and w ≥ max |v_i| are scaled (exactly, by a power of two) to w ∈ [1/2, 1)
+    and go to the kernel with the derived Taylor branch, whose atan(s/w) needs such a w. The
+    other rows (w ≤ 0, or a turn beyond π/2: some |v_i| > w > 0) are scaled to max |v| ∈
+    [1/2, 1) and go to ``<name>_wide`` (atan2, no branch). Neither scale changes the result
+    (atan2(s, w) and v/s are scale-invariant). A
     negative real (w < 0, v = 0) has no axis: π about x, the limit of (w, ε, 0, 0) as ε → 0+
     (as the complex log takes π i, and numpy-quaternion does).
     """
     kernels = _numpy()
     w, v = q[..., 0], q[..., 1:]
     vmax = np.abs(v).max(axis=-1)
-    positive = w > 0
+    positive = (w > 0) & (w >= vmax)  # else a tiny w could round to 0 in the scaling
     result = np.empty(q.shape[:-1] + (3,))
     extra = [np.broadcast_to(e, q.shape[:-1]) for e in extra]
     if positive.any():
-        scaled = _scaled(q[positive], np.maximum(w[positive], vmax[positive]))
+        scaled = _scaled(q[positive], w[positive])
         result[positive] = getattr(kernels, name)(scaled[:, 0], scaled[:, 1:], *(e[positive] for e in extra))
     rest = ~positive
     if rest.any():

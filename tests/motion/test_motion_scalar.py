@@ -87,3 +87,13 @@ def test_both_layers_word_a_non_finite_argument_alike():
         scalar.from_rotvec((0.0, math.nan, 0.0))
     with pytest.raises(ValueError, match=r"^from_rotvec\(\): r must be finite \(no inf or NaN\); r\[1\] is \[0\.0, nan, 0\.0\]$"):
         motion.from_rotvec([[0.0, 0.0, 0.0], [0.0, math.nan, 0.0]])
+
+
+def test_a_turn_beyond_half_pi_with_a_tiny_w_takes_the_wide_kernel():
+    # w > 0 but far below |y|: scaled by |y|'s exponent, w underflows to 0 (the derived
+    # kernel's atan(s/w) would divide by it); the accuracy benchmark's extreme scales found it
+    q = (-5.294808183390112e-180, -1.0476417581997129e-200, -1.4666238584325314e+279, 5.928171525363584e-177)
+    expected = motion.to_rotvec(q)
+    assert np.allclose(scalar.to_rotvec(q), expected, rtol=1e-15, atol=0)
+    assert abs(np.linalg.norm(expected) - math.pi) < 1e-15
+    assert np.allclose(scalar.log(q), motion.log(q), rtol=1e-15, atol=0)
