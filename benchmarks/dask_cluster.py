@@ -286,7 +286,9 @@ def main(argv: list[str] | None = None) -> int:
     argv = sys.argv[1:] if argv is None else argv
     args = parse_args(argv)
     results = measure(args)
-    command = " ".join(["python", "benchmarks/dask_cluster.py", *argv])
+    shown = [a for k, a in enumerate(argv)  # the measuring options only
+             if a != "--no-write" and not a.startswith("--out") and argv[k - 1:k] != ["--out"]]
+    command = " ".join(["python", "benchmarks/dask_cluster.py", *shown])
     section = render(results, command)
     print(section)
     if not args.no_write:

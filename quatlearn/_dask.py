@@ -175,8 +175,10 @@ def _apply(function: str, *chunks, kernel: str, names):
 def chunked(*cores: int) -> Callable:
     """Decorate a NumPy function of several steps so that Dask arguments are mapped over
     chunks of it (``cores`` as for :func:`map_chunks`, one per leading parameter, in
-    order; an ``out`` argument is refused with them). Without a Dask argument the call
-    goes straight through."""
+    order; an ``out`` argument is refused with them; any other parameter, such as a frame
+    name, is passed to every chunk unchanged). Without a Dask argument the call goes
+    straight through. Only for functions whose rows are independent: a scan along the
+    batch axis (``integrate``'s time axis) cannot be cut into chunks."""
 
     def decorate(function: Callable) -> Callable:
         signature = inspect.signature(function)
@@ -186,10 +188,13 @@ def chunked(*cores: int) -> Callable:
         def wrapper(*arguments, **keywords):
             if not (found(arguments) or (keywords and found(keywords.values()))):
                 return function(*arguments, **keywords)
-            bound = signature.bind(*arguments, **keywords)
-            values = tuple(bound.arguments[name] for name in names)
-            return map_chunks(function.__name__, Chunks(wrapper), names, values, cores,
-                              bound.arguments.get("out"))
+            given = dict(signature.bind(*arguments, **keywords).arguments)
+            values = tuple(given.pop(name) for name in names)
+            out = given.pop("out", None)
+            # the other arguments (a frame name, a method...) go to every chunk as they are
+            compute = functools.partial(wrapper, **given) if given else wrapper
+            return map_chunks(function.__name__, Chunks(compute, function.__name__), names,
+                              values, cores, out)
 
         return wrapper
 

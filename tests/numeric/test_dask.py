@@ -18,7 +18,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import quatlearn as ql
-from quatlearn import numeric
+from quatlearn import _dask, numeric
 
 da = pytest.importorskip("dask.array")
 import dask  # noqa: E402
@@ -204,6 +204,25 @@ def test_any_chunking_gives_the_numpy_result(n, chunk_p, chunk_q, split):
     lazy = ql.multiply(da.from_array(p, chunks=(chunk_p, 2 if split else 4)),
                        da.from_array(q, chunks=(chunk_q, 4)))
     _same(lazy, ql.multiply(p, q))
+
+
+@_dask.chunked(1, 0)
+def _scaled_rotation(q, factor, frame="body", out=None):
+    """A stand-in for a motion function: arrays first, then a plain option."""
+    q = ql.normalize(q) * np.asarray(factor)[..., None]
+    return q if frame == "body" else -q
+
+
+def test_the_decorator_passes_other_arguments_to_every_chunk():
+    q, factor = _unit(10), RNG.uniform(1, 2, 10)
+    for frame in ("body", "space"):
+        lazy = _scaled_rotation(da.from_array(q, chunks=3), factor, frame=frame)
+        _same(lazy, _scaled_rotation(q, factor, frame=frame))
+    lazy = _scaled_rotation(q, factor=da.from_array(factor, chunks=4), frame="space")
+    assert lazy.chunks == ((4, 4, 2), (4,))
+    _same(lazy, _scaled_rotation(q, factor, frame="space"))
+    with pytest.raises(ValueError, match=r"^_scaled_rotation\(\): out= cannot be used"):
+        _scaled_rotation(da.from_array(q), factor, out=np.empty((10, 4)))
 
 
 def test_import_quatlearn_does_not_import_dask():
