@@ -8,6 +8,10 @@ and ``quatlearn._motion_scalar`` call the generated package ``quatlearn/_generat
 
     python -m quatlearn.codegen.motion          # regenerate quatlearn/_generated/motion/
 
+The package's ``motion_record.json`` holds a fingerprint of the generator's inputs and the
+SHA-256 of every file it wrote: while the inputs are unchanged, the tests check the files
+against it instead of regenerating them (minutes of sympy).
+
 Kernels take a quaternion as (w, v) with ``w`` a Scalar and ``v`` a Vector where the
 singular factor lives in ``v`` (``sin‖v‖/‖v‖``, ``atan2(s, w)/s``): the codegen then
 derives the Taylor branch at ``v = 0`` instead of a precondition. The log and rotation
@@ -22,6 +26,8 @@ Reference: J. Solà, "Quaternion kinematics for the error-state Kalman filter" (
 
 from __future__ import annotations
 
+import hashlib
+import json
 from functools import lru_cache
 from pathlib import Path
 
@@ -35,7 +41,7 @@ from ..derive.quaternion import conjugate, hamilton
 from ..derive.symbols import quaternion_symbols, quaternion_vector, rpy_symbols
 from .api import Function, Quaternion, Scalar, Vector
 
-__all__ = ["MODULE", "OUT", "SCAN", "functions", "scan_source", "write"]
+__all__ = ["MODULE", "OUT", "SCAN", "RECORD", "INPUTS", "functions", "scan_source", "fingerprint", "record", "write"]
 
 #: the generated package's module name and folder
 MODULE = "motion"
@@ -264,8 +270,50 @@ def scan_source(table) -> str:
     return "\n".join(lines) + "\n"
 
 
+#: the generated package's record of its inputs and files (see :func:`record`)
+RECORD = f"{MODULE}_record.json"
+#: what the generated files are a function of, below quatlearn/: the derivations, the code
+#: generator (this table included) and the modules they import from quatlearn
+INPUTS = ("derive", "codegen", "tolerances.py", "errors.py", "domains.py", "_axes.py")
+#: the kinds of file read there (source and templates; not caches or editors' backups)
+_SOURCES = (".py", ".h", ".c", ".json", ".txt")
+
+
+def _sha256(data: bytes) -> str:
+    return hashlib.sha256(data).hexdigest()
+
+
+def fingerprint(root: Path | None = None) -> str:
+    """SHA-256 of every input of the generated package: the source files of :data:`INPUTS`
+    below ``root`` (default: the quatlearn package), quatlearn's version (in the headers) and
+    sympy's (its printing shapes the code). Cheap: it reads files, it runs no sympy."""
+    import sympy
+
+    from .. import __version__
+
+    root = Path(root) if root else Path(__file__).resolve().parent.parent
+    digest = hashlib.sha256(f"quatlearn {__version__}; sympy {sympy.__version__}\n".encode())
+    for name in INPUTS:
+        paths = sorted(root.joinpath(name).rglob("*")) if root.joinpath(name).is_dir() else [root / name]
+        for path in paths:
+            if path.is_file() and path.suffix in _SOURCES and "__pycache__" not in path.parts:
+                digest.update(path.relative_to(root).as_posix().encode() + b"\0")
+                digest.update(_sha256(path.read_bytes()).encode() + b"\n")
+    return digest.hexdigest()
+
+
+def record(directory) -> dict:
+    """What the package in ``directory`` was made from and of: ``{"inputs": fingerprint(),
+    "files": {name: SHA-256}}`` over the generated files (not ``__init__.py``, not the record)."""
+    directory = Path(directory)
+    files = {p.name: _sha256(p.read_bytes()) for p in sorted(directory.iterdir())
+             if p.is_file() and p.name not in ("__init__.py", RECORD)}
+    return {"inputs": fingerprint(), "files": files}
+
+
 def write(directory=None) -> list:
-    """Regenerate the package into ``directory`` (default: ``quatlearn/_generated/motion``)."""
+    """Regenerate the package into ``directory`` (default: ``quatlearn/_generated/motion``),
+    its record last."""
     from .api import write_package
 
     table = functions()
@@ -273,7 +321,9 @@ def write(directory=None) -> list:
     written = write_package(table, directory, module=MODULE, jacobians=False, source="quatlearn.codegen.motion")
     scan = directory / SCAN
     scan.write_text(scan_source(table), encoding="utf-8")
-    return [*written, scan]
+    recorded = directory / RECORD
+    recorded.write_text(json.dumps(record(directory), indent=1, sort_keys=True) + "\n", encoding="utf-8")
+    return [*written, scan, recorded]
 
 
 if __name__ == "__main__":
