@@ -174,3 +174,131 @@ def small_batch_targets(rows: list[dict], peers: list[str], ops: list[str]):
         found.append(Target("one quaternion (N=1), allocating", goal, measured,
                             "PASS" if ok else "MISS"))
     return found
+
+
+# --- where a small batched call spends its time -------------------------------------------
+
+#: op -> (quatlearn function, the generated kernel, inputs)
+_SMALL = {
+    "product": ("multiply", lambda d: (d.p, d.q)),
+    "rotate": ("rotate", lambda d: (d.q, d.v)),
+    "to_matrix": ("to_matrix", lambda d: (d.q,)),
+    "from_rpy": ("from_rpy", lambda d: (d.roll, d.pitch, d.yaw)),
+    "conjugate": ("conjugate", lambda d: (d.q,)),
+    "normalize": ("normalize", lambda d: (d.q,)),
+}
+
+
+def _interleaved(calls: dict, n: int, rounds: int) -> dict[str, tuple[float, float]]:
+    """(median, best) ns per call of each of ``calls``, sampled in turn so that other load
+    on the machine hits them alike."""
+    number = max(1, int(2e-3 / (1e-6 + n * 5e-9)))
+    samples: dict[str, list[float]] = {name: [] for name in calls}
+    for _ in range(rounds):
+        for name, call in calls.items():
+            samples[name].append(timeit.timeit(call, number=number) / number * 1e9)
+    return {name: (sorted(v)[len(v) // 2], min(v)) for name, v in samples.items()}
+
+
+def _revision(rev: str):
+    """``quatlearn/_batched.py`` as it was at git revision ``rev``, as a module."""
+    import importlib.util
+    import subprocess
+    import tempfile
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parents[1]
+    source = subprocess.run(["git", "show", f"{rev}:quatlearn/_batched.py"], cwd=root,
+                            check=True, capture_output=True, text=True).stdout
+    path = Path(tempfile.mkdtemp()) / "_batched_then.py"
+    path.write_text(source)
+    spec = importlib.util.spec_from_file_location("quatlearn._batched_then", path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def compare(sizes: list[int], rounds: int, against: str | None) -> None:
+    """Print ns per batched call (median, best) by operation: now, at ``against``, and the
+    fastest peer that has the operation; then the floor of one product call."""
+    import numpy as np
+
+    from quatlearn import _backend, _batched
+
+    then = _revision(against) if against else None
+    peer_names = [p for p in ("numpy-quaternion", "scipy", "quaternionic") if _loads(p)]
+    print("| op | N | now | " + (f"at {against} | " if then else "")
+          + " | ".join(peer_names) + " |")
+    print("|---|---|---|" + ("---|" if then else "") + "---|" * len(peer_names))
+    for n in sizes:
+        d = make_inputs(n)
+        for op, (function, arguments) in _SMALL.items():
+            args = arguments(d)
+            calls = {"now": lambda: _batched.apply(function, args)}
+            if then:
+                calls["then"] = lambda: then.apply(function, args)
+            for name in peer_names:
+                contender = load(name)
+                if op in contender.cases:
+                    calls[name] = contender.cases[op](d).call
+            for call in calls.values():
+                call()
+            if then:
+                assert np.array_equal(calls["now"](), calls["then"]())
+            found = _interleaved(calls, n, rounds)
+            cells = [f"{found[k][0]:,.0f} (best {found[k][1]:,.0f})" if k in found else "—"
+                     for k in ["now"] + (["then"] if then else []) + peer_names]
+            print(f"| {op} | {n} | " + " | ".join(cells) + " |", flush=True)
+    _floor(rounds, _backend, _batched)
+
+
+def _loads(name: str) -> bool:
+    try:
+        load(name)
+    except ImportError:
+        return False
+    return True
+
+
+def _floor(rounds: int, backend, batched) -> None:
+    """The steps of one product of one quaternion (1, 4) × (1, 4), each timed alone."""
+    import numpy as np
+
+    import quatlearn as ql
+
+    d = make_inputs(1)
+    p, q, out = d.p, d.q, np.empty((1, 4))
+    ql.multiply(p, q)
+    plan = batched._PLANS[("multiply", None, np.ndarray, p.shape, p.dtype, np.ndarray,
+                           q.shape, q.dtype)]
+    dispatcher = backend.numba_kernel("multiply", False)
+    pf, qf, of = p.ravel(), q.ravel(), out.ravel()
+    listed = p.tolist()
+    steps = {
+        "ql.multiply(p, q), the whole call": lambda: ql.multiply(p, q),
+        "numba's dispatcher on the flat rows": lambda: dispatcher(pf, qf, of),
+        "the compiled entry point on them": lambda: plan.entry(pf, qf, of),
+        "np.empty((1, 4))": lambda: np.empty(plan.shape, plan.dtype),
+        "three ravel()": lambda: (p.ravel(), q.ravel(), out.ravel()),
+        "the call-shape key and its look-up": lambda: batched._PLANS[
+            ("multiply", None, type(p), p.shape, p.dtype, type(q), q.shape, q.dtype)],
+        "_backend.name()": backend.name,
+        "an empty Python function call": lambda: None,
+        "np.asarray of a nested list (for comparison)": lambda: np.asarray(listed),
+    }
+    found = _interleaved(steps, 1, rounds)
+    print("\n| step of one product, N=1 | median ns | best ns |\n|---|---|---|")
+    for step, (median, best) in found.items():
+        print(f"| {step} | {median:,.0f} | {best:,.0f} |")
+
+
+if __name__ == "__main__":
+    import argparse
+
+    parser = argparse.ArgumentParser(description="ns per small batched call, now and then")
+    parser.add_argument("--sizes", default="1,1e3",
+                        type=lambda s: [int(float(x)) for x in s.split(",")])
+    parser.add_argument("--rounds", type=int, default=41)
+    parser.add_argument("--against", help="a git revision to compare quatlearn/_batched.py with")
+    options = parser.parse_args()
+    compare(options.sizes, options.rounds, options.against)
