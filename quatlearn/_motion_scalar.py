@@ -67,10 +67,19 @@ def _steps(function: str, dt, count: int | None) -> list[float]:
     return _sequence(function, "dt", values, positive=True)
 
 
+def _ldexp(c: float, exponent: int) -> float:
+    """c · 2^exponent, ±inf where that overflows (as NumPy's ldexp): the atan2 kernel's
+    atan2(s, −inf) = π is then the limit of a w far larger than v."""
+    try:
+        return math.ldexp(c, exponent)
+    except OverflowError:
+        return math.copysign(math.inf, c)
+
+
 def _scaled(q, by: float):
-    """q · 2^-e, e the binary exponent of ``by`` (exact)."""
+    """q · 2^-e, e the binary exponent of ``by`` (exact where it neither overflows nor underflows)."""
     exponent = math.frexp(by)[1]
-    return tuple(math.ldexp(c, -exponent) for c in q), exponent
+    return tuple(_ldexp(c, -exponent) for c in q), exponent
 
 
 def exp(q) -> tuple[float, float, float, float]:

@@ -162,9 +162,9 @@ def _split_kernel(name: str, q: np.ndarray, *extra) -> np.ndarray:
         result[positive] = getattr(kernels, name)(scaled[:, 0], scaled[:, 1:], *(e[positive] for e in extra))
     rest = ~positive
     if rest.any():
-        scaled = _scaled(q[rest], vmax[rest])
-        scaled[vmax[rest] == 0] = (-(2.0 ** 60), 1.0, 0.0, 0.0)  # angle π − 2^-60, which rounds to π
-        with np.errstate(over="ignore"):
+        with np.errstate(over="ignore"):  # a w far beyond v scales to ±inf: atan2's limit is right
+            scaled = _scaled(q[rest], vmax[rest])
+            scaled[vmax[rest] == 0] = (-(2.0 ** 60), 1.0, 0.0, 0.0)  # angle π − 2^-60, which rounds to π
             result[rest] = getattr(kernels, name + "_wide")(scaled[:, 0], scaled[:, 1:], *(e[rest] for e in extra))
     return result
 

@@ -97,3 +97,12 @@ def test_a_turn_beyond_half_pi_with_a_tiny_w_takes_the_wide_kernel():
     assert np.allclose(scalar.to_rotvec(q), expected, rtol=1e-15, atol=0)
     assert abs(np.linalg.norm(expected) - math.pi) < 1e-15
     assert np.allclose(scalar.log(q), motion.log(q), rtol=1e-15, atol=0)
+
+
+def test_a_negative_w_far_larger_than_v_is_a_turn_by_pi():
+    # scaled to max |v| ∈ [1/2, 1), w overflows: −inf, whose atan2 is the limit π (the
+    # batched layer gets the same from NumPy's ldexp); the accuracy benchmark found it
+    q = (-1e300, 1e-300, -2e-300, 0.0)
+    assert np.allclose(scalar.log(q), motion.log(q), rtol=1e-15, atol=0)
+    assert np.allclose(scalar.to_rotvec(q), motion.to_rotvec(q), rtol=1e-15, atol=0)
+    assert abs(scalar.log(q)[1] - math.pi / math.sqrt(5)) < 1e-15
