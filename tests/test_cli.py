@@ -39,10 +39,12 @@ def test_derive_unknown_name_exits_2_and_lists_valid_names(capsys):
     assert "unknown derivation 'inverted'" in error and "rotation-matrix" in error
 
 
-def test_derive_check_passes_for_every_derivation():
-    result = run_cli("derive", "--check")
-    assert result.returncode == 0, result.stdout + result.stderr
-    assert f"{len(derive.names())}/{len(derive.names())} derivations checked" in result.stdout
+def test_derive_check_passes_for_every_derivation(capsys):
+    # in process: the derivations are built once per session (``derive.get``), and the real
+    # entry point ``python -m quatlearn`` is run by the tour's test and codegen's below
+    assert main(["derive", "--check"]) == 0
+    out = capsys.readouterr().out
+    assert f"{len(derive.names())}/{len(derive.names())} derivations checked" in out
 
 
 def test_derive_check_exits_1_on_a_mismatch(monkeypatch, capsys):

@@ -1,11 +1,19 @@
 """``quatlearn exercise validate``: every built-in set is valid; a set broken in one way at a
 time reports that problem (and every problem, not just the first); bad input exits 2.
 
-The built-in sets are validated with ``BUILT_IN_SEEDS`` (25) seeds instead of the default
-200 to keep this file near a minute on two cores (``test_seed_sweep`` grades the solutions
-under a thousand pairs); the broken sets, built in ``tmp_path`` from the example that
+The built-in sets are validated with ``BUILT_IN_SEEDS`` seeds instead of the default 200:
+``validate.EXPRESSION_SEEDS`` (5), the pairs its expression checks are scored under. More
+would add nothing here for a set without variants or hidden expression checks: each further
+seed re-scores the same public function checks on the same inputs and the hidden function
+checks under one more identity, which ``test_seed_sweep`` does for a thousand (secret,
+identity) pairs per set. A set with checks drawn per student that only this file would score
+under many seeds (variants, hidden expression checks) gets ``DRAWN_SEEDS`` (25). The broken sets, built in ``tmp_path`` from the example that
 ``exercise new`` writes, with a handful of seeds and without the sandbox run except where
 the sandbox is what breaks.
+
+Every ``validate`` here (the CLI's included) shares one equivalence worker for the module
+instead of starting its own: the worker answers each request from the request alone, and its
+start-up (importing sympy in a fresh process) was most of a broken set's validation.
 """
 
 from __future__ import annotations
@@ -18,21 +26,55 @@ import pytest
 
 from quatlearn.cli import main
 from quatlearn.grading import authoring, sets, validate
+from quatlearn.grading.check import ExpressionCheck
+from quatlearn.grading.equivalence import Equivalence
 from quatlearn.grading.secret import Secret
 
 ROOT = Path(__file__).parents[2]
 SETS = sorted(p.parent.name for p in (ROOT / "exercises").glob("*/manifest.json"))
-BUILT_IN_SEEDS = 25
+BUILT_IN_SEEDS = validate.EXPRESSION_SEEDS
+DRAWN_SEEDS = 25
 SECRET = Secret(b"validate-test", "test")
+
+
+class _Borrowed:
+    """``with Equivalence() as worker:`` inside ``validate``, lending a shared worker (not closed)."""
+
+    def __init__(self, shared: Equivalence):
+        self.shared = shared
+
+    def __enter__(self) -> Equivalence:
+        return self.shared
+
+    def __exit__(self, *exc) -> None:
+        pass
+
+
+@pytest.fixture(scope="module", autouse=True)
+def one_equivalence_worker():
+    with Equivalence() as shared, pytest.MonkeyPatch.context() as patch:
+        patch.setattr(validate, "Equivalence", lambda: _Borrowed(shared))
+        shared.warm()
+        yield shared
+
+
+def seeds_for(exercise_set: sets.ExerciseSet) -> int:
+    """``DRAWN_SEEDS`` for a set whose variants or hidden expression checks differ per student."""
+    import numpy as np
+
+    hidden = exercise_set.hidden_checks(np.random.default_rng(0))
+    drawn = exercise_set.has_variants or any(isinstance(check, ExpressionCheck) for check in hidden)
+    return DRAWN_SEEDS if drawn else BUILT_IN_SEEDS
 
 
 @pytest.mark.parametrize("name", SETS)
 def test_every_built_in_set_is_valid(name):
-    problems, summary = validate.validate(sets.find_set(str(ROOT / "exercises" / name)),
-                                          seeds=BUILT_IN_SEEDS, secret=SECRET)
+    exercise_set = sets.find_set(str(ROOT / "exercises" / name))
+    seeds = seeds_for(exercise_set)
+    problems, summary = validate.validate(exercise_set, seeds=seeds, secret=SECRET)
     assert problems == [], "\n".join(map(str, problems))
     assert summary[0].startswith(f"set {name} ")
-    assert f"under {BUILT_IN_SEEDS} seeds" in summary[1] and "once in the sandbox" in summary[1]
+    assert f"under {seeds} seeds" in summary[1] and "once in the sandbox" in summary[1]
 
 
 # -- broken sets, one way at a time ------------------------------------------------------------
