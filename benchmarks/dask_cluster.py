@@ -272,7 +272,7 @@ def parse_args(argv: list[str]) -> argparse.Namespace:
     p.add_argument("--quick", action="store_true", help="N = 1e6, sweep on 1e5 rows")
     p.add_argument("--n", type=lambda s: int(float(s)), default=100_000_000)
     p.add_argument("--chunk", type=lambda s: int(float(s)), default=1_000_000)
-    p.add_argument("--sweep-n", type=lambda s: int(float(s)), default=3_000_000)
+    p.add_argument("--sweep-n", type=lambda s: int(float(s)), default=1_000_000)
     p.add_argument("--repeats", type=int, default=3)
     p.add_argument("--out", type=Path, default=RESULTS, help="Markdown file holding the section")
     p.add_argument("--no-write", action="store_true", help="print only")

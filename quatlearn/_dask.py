@@ -107,35 +107,50 @@ def _blockwise(compute: Callable, arrays: list, cores: tuple[int, ...], results:
                several: bool):
     """The Dask graph: one ``compute`` task per block of the broadcast leading axes.
 
-    Leading axes are aligned from the right (NumPy broadcasting) and chunked alike by Dask
+    Leading axes are aligned from the right (NumPy broadcasting) and chunked alike
     (``unify_chunks``: the common refinement of the arguments' chunk boundaries; NumPy
-    operands are cut to match). Blocks are passed as they are (``concatenate=False``: no
-    copy), each component axis in one block, which :class:`Chunks` unwraps. ``results``:
-    zero-row results of ``compute``, for the output shapes and dtypes.
+    operands are cut to match). Component axes, one block each, share index names
+    (``k0``, ``k1``) with the result's, so that where the result keeps them the blocks are
+    passed as they are and Dask fuses the task with the ones before and after it; where
+    the result has fewer (``norm``, a tuple) they are contracted, passed as lists without
+    Dask's concatenating copy (``concatenate=False``), which :class:`Chunks` unwraps.
+    ``results``: zero-row results of ``compute``, for the output shapes and dtypes.
     """
     import dask.array as da
+    from dask.array.core import unify_chunks
 
     depth = max(a.ndim - core for a, core in zip(arrays, cores))
     leading = tuple(f"l{axis}" for axis in range(depth))
-    pairs = []
+    pairs, distinct = [], []
     for k, (a, core) in enumerate(zip(arrays, cores)):
-        pairs += [da.asarray(a), leading[depth - (a.ndim - core):] + tuple(f"c{k}_{j}" for j in range(core))]
-    if not several:
-        (r,) = results
-        components = tuple(f"o{j}" for j in range(r.ndim - 1))
-        return da.blockwise(compute, leading + components, *pairs, concatenate=False,
-                            new_axes=dict(zip(components, r.shape[1:])), dtype=r.dtype,
-                            meta=np.empty((0,) * (r.ndim - 1 + depth), r.dtype),
-                            name=f"{compute.__name__}-{da.core.tokenize(compute, *pairs)}")
-    tuples = da.blockwise(compute, leading, *pairs, concatenate=False, dtype=object,
-                          meta=np.empty((0,) * depth, object),
-                          name=f"{compute.__name__}-{da.core.tokenize(compute, *pairs)}")
-    return tuple(
-        tuples.map_blocks(operator.getitem, k, dtype=r.dtype,
-                          chunks=tuples.chunks + tuple((n,) for n in r.shape[1:]),
-                          new_axis=list(range(depth, depth + r.ndim - 1)),
-                          meta=np.empty((0,) * (depth + r.ndim - 1), r.dtype))
-        for k, r in enumerate(results))
+        a = da.asarray(a)
+        pairs.append((a, leading[depth - (a.ndim - core):]))
+        distinct += [a, pairs[-1][1] + tuple(f"c{k}_{j}" for j in range(core))]
+    aligned = unify_chunks(*distinct)[1]
+    inputs = []
+    for a, (_, index) in zip(aligned, pairs):
+        inputs += [a, index + tuple(f"k{j}" for j in range(a.ndim - len(index)))]
+    given = {f"k{j}" for core in cores for j in range(core)}
+    name = f"{compute.__name__}-{da.core.tokenize(compute, *inputs)}"
+    if several:
+        tuples = da.blockwise(compute, leading, *inputs, concatenate=False, dtype=object,
+                              meta=np.empty((0,) * depth, object), align_arrays=False,
+                              name=name)
+        return tuple(
+            tuples.map_blocks(operator.getitem, k, dtype=r.dtype,
+                              chunks=tuples.chunks + tuple((n,) for n in r.shape[1:]),
+                              new_axis=list(range(depth, depth + r.ndim - 1)),
+                              meta=np.empty((0,) * (depth + r.ndim - 1), r.dtype))
+            for k, r in enumerate(results))
+    (r,) = results
+    components = {f"k{j}": n for j, n in enumerate(r.shape[1:])}
+    return da.blockwise(
+        compute, leading + tuple(components), *inputs, name=name, dtype=r.dtype,
+        meta=np.empty((0,) * (depth + r.ndim - 1), r.dtype), align_arrays=False,
+        concatenate=not given - set(components),  # a contracted axis: blocks as lists
+        new_axes={k: n for k, n in components.items() if k not in given},
+        adjust_chunks={k: n for k, n in components.items() if k in given},
+    )
 
 
 class Chunks:
