@@ -124,7 +124,7 @@ def test_a_violation_names_function_class_measurement_and_bound():
 def test_shorter_samples_are_prefixes_of_the_full_one():
     for key in accuracy.CLASSES:
         short, long = accuracy.make_sample(key, 5), accuracy.make_sample(key, 9)
-        for name in ("q", "p", "v", "axis", "angle", "rpy", "t", "q0", "q1", "m"):
+        for name in ("q", "p", "v", "axis", "angle", "rpy", "t", "q0", "q1", "m", "r", "rates", "dt"):
             np.testing.assert_array_equal(getattr(short, name), getattr(long, name)[:5])
 
 
@@ -177,3 +177,31 @@ def test_the_references_agree_with_textbook_formulas():
             sandwich = _hamilton(_hamilton((w, x, y, z), vector), inverse)[1:]
             scale = max(abs(c) for c in sandwich)
             assert max(abs(a - b) for a, b in zip(turned, sandwich)) < 1e-45 * scale
+
+
+def test_the_motion_references_against_textbook_formulas_and_at_their_special_points():
+    """exp, log, rotation vectors, one integrate step and the rates, at 50 digits."""
+    mp = mpmath.mpf
+    with mpmath.workdps(accuracy.DIGITS):
+        (log_negative,), (identity,) = accuracy.exact_log([-2.0, 0, 0, 0]), accuracy.exact_from_rotvec([0.0] * 3)
+        assert log_negative == [mpmath.log(2), mpmath.pi, 0, 0] and identity == [1, 0, 0, 0]
+        assert accuracy.EXACT["to_rotvec"]([0.0, 0.0, -1.0, 0.0]) == [[0, -mpmath.pi, 0]]
+        assert accuracy.exact_angular_velocity([0.6, 0.8, 0, 0], [-0.6, -0.8, 0, 0], 0.5) == [[0, 0, 0]]
+        w, x, y, z, t = 0.5, 0.25, -1.0, 2.0, 0.125
+        s = mpmath.sqrt(mp(x) ** 2 + mp(y) ** 2 + mp(z) ** 2)
+        (exp,), (log,) = accuracy.exact_exp([w, x, y, z]), accuracy.exact_log([w, x, y, z])
+        expected = [mpmath.exp(w) * mpmath.cos(s), *(mpmath.exp(w) * mpmath.sin(s) / s * mp(c) for c in (x, y, z))]
+        assert max(abs(a - b) for a, b in zip(exp, expected)) < 1e-45
+        norm = mpmath.sqrt(mp(w) ** 2 + s ** 2)
+        expected = [mpmath.log(norm), *(mpmath.atan2(s, w) / s * mp(c) for c in (x, y, z))]
+        assert max(abs(a - b) for a, b in zip(log, expected)) < 1e-45
+        # one exact step by ω over Δt is q exp((0, ω Δt/2)), the exp of a pure quaternion
+        (step,) = accuracy.exact_integrate_step([w, x, y, z], [x, y, z], t)
+        (turn,) = accuracy.exact_exp([0.0, x * t / 2, y * t / 2, z * t / 2])  # exact: powers of two
+        assert max(abs(a - b) for a, b in zip(step, _hamilton([mp(w), mp(x), mp(y), mp(z)], turn))) < 1e-45
+        # the rates' two matrices are inverses away from gimbal lock
+        rpy, rates = [0.3, 1.2, -2.0], [0.5, -0.25, 2.0]
+        (omega,) = accuracy.exact_rpy_rates_to_omega(rpy, rates)
+        matrix = accuracy._derived("euler-rates", "body_to_rates", ("phi", "theta", "psi"))(*map(mp, rpy))
+        back = accuracy._times(matrix, omega)
+        assert max(abs(a - mp(b)) for a, b in zip(back, rates)) < 1e-45
