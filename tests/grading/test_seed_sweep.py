@@ -29,7 +29,13 @@ student numbers, e-mail addresses, names with accents and in other scripts, LMS 
   summary) for the solution and for one mistakes file.
 
 A failure lists every (set, file, secret, identity, check) that went wrong with the check's
-output. The whole file runs in well under two minutes on two cores.
+output.
+
+Work that is the same under every pair is done once: the checks a pair draws are drawn once
+per (set, pair) for the module (``drawn``: the solution's sweep draws them, the correct
+alternatives and the mistakes reuse them), and a wrong file's result on a public function
+check — the same check object, with the same cases, under every pair of a set without
+variants — is scored once and counted under every pair (``_PairFree``).
 """
 
 from __future__ import annotations
@@ -153,6 +159,29 @@ def loaded(equivalence):
         trusted.close()
 
 
+#: pairs whose drawn checks are kept for the module (the correct alternatives and the mistakes use them)
+KEPT_PAIRS = max(CORRECT_PAIRS, MISTAKE_PAIRS, EXPRESSION_PAIRS, WHOLE_PAIRS)
+
+
+@pytest.fixture(scope="module")
+def drawn(loaded):
+    """``drawn(set_name, number)``: the checks pair ``PAIRS[number]`` draws for the set, as
+    ``InProcess.checks`` draws them (through the set's solution); kept for the first
+    ``KEPT_PAIRS`` pairs, drawn afresh for later ones."""
+    kept: dict[tuple[str, int], list] = {}
+
+    def get(set_name: str, number: int) -> list:
+        if (set_name, number) in kept:
+            return kept[set_name, number]
+        secret, identity = PAIRS[number]
+        checks = loaded(set_name, trusted_files(set_name)[0]).checks(identity, secret)
+        if number < KEPT_PAIRS:
+            kept[set_name, number] = checks
+        return checks
+
+    return get
+
+
 def _label(path: Path) -> str:
     return str(path.relative_to(ROOT))
 
@@ -163,13 +192,14 @@ def _report(what: str, failures: list[str], graded: int, seconds: float) -> str:
     return f"{len(failures)} {what} (of {graded} graded, {seconds:.1f} s):\n\n{shown}{more}"
 
 
-def _sweep(loaded, set_name: str, files: list[Path], pairs_: list, keep) -> tuple[list[str], int, int]:
-    """Grade ``files`` (trusted) on the checks ``keep`` selects, for each pair; return the
-    failures, the number of check results and the number of (pair, file) grades."""
+def _sweep(loaded, drawn, set_name: str, files: list[Path], count: int, keep) -> tuple[list[str], int, int]:
+    """Grade ``files`` (trusted) on the checks ``keep`` selects, for each of the first
+    ``count`` pairs; return the failures, the number of check results and the number of
+    (pair, file) grades."""
     trusted = [loaded(set_name, path) for path in files]
     failures, results, grades = [], 0, 0
-    for secret, identity in pairs_:
-        checks = [check for check in trusted[0].checks(identity, secret) if keep(check)]
+    for number, (secret, identity) in enumerate(PAIRS[:count]):
+        checks = [check for check in drawn(set_name, number) if keep(check)]
         for path, one in zip(files, trusted):
             scored, outcome = one.results(checks, identity, secret)
             results += len(scored)
@@ -190,28 +220,29 @@ def _hidden_function(check) -> bool:
 
 
 @pytest.mark.parametrize("set_name", SETS)
-def test_every_hidden_function_check_gives_the_solution_full_marks_under_every_pair(loaded, set_name):
+def test_every_hidden_function_check_gives_the_solution_full_marks_under_every_pair(loaded, drawn, set_name):
     assert len(PAIRS) == FUNCTION_PAIRS >= 1000 and len(set(PAIRS)) == len(PAIRS)
     started = time.monotonic()
-    failures, results, grades = _sweep(loaded, set_name, trusted_files(set_name)[:1], PAIRS, _hidden_function)
+    failures, results, grades = _sweep(loaded, drawn, set_name, trusted_files(set_name)[:1], FUNCTION_PAIRS,
+                                       _hidden_function)
     assert grades == FUNCTION_PAIRS and results >= FUNCTION_PAIRS  # the set has hidden function checks
     assert not failures, _report("hidden function checks lost points", failures, grades, time.monotonic() - started)
 
 
 @pytest.mark.parametrize("set_name", SETS)
-def test_every_hidden_function_check_gives_a_correct_alternative_full_marks(loaded, set_name):
+def test_every_hidden_function_check_gives_a_correct_alternative_full_marks(loaded, drawn, set_name):
     files = trusted_files(set_name)[1:]
     if not files:
         pytest.skip(f"tests/grading/correct/{set_name}/ has no files")
     started = time.monotonic()
-    failures, _, grades = _sweep(loaded, set_name, files, PAIRS[:CORRECT_PAIRS], _hidden_function)
+    failures, _, grades = _sweep(loaded, drawn, set_name, files, CORRECT_PAIRS, _hidden_function)
     assert not failures, _report("hidden function checks lost points", failures, grades, time.monotonic() - started)
 
 
 @pytest.mark.parametrize("set_name", SETS)
-def test_every_expression_check_gives_a_correct_file_full_marks_under_every_pair(loaded, set_name):
+def test_every_expression_check_gives_a_correct_file_full_marks_under_every_pair(loaded, drawn, set_name):
     started = time.monotonic()
-    failures, results, grades = _sweep(loaded, set_name, trusted_files(set_name), PAIRS[:EXPRESSION_PAIRS],
+    failures, results, grades = _sweep(loaded, drawn, set_name, trusted_files(set_name), EXPRESSION_PAIRS,
                                        lambda c: isinstance(c, ExpressionCheck))
     assert not failures, _report("expression checks lost points", failures, grades, time.monotonic() - started)
 
@@ -229,23 +260,46 @@ def test_a_whole_grade_of_each_correct_file_is_full_marks(loaded, set_name):
     assert not failures, "\n".join(failures)
 
 
+class _PairFree:
+    """A wrong file's result on a check that does not depend on the pair, scored once.
+
+    That is a public function check (not a variant's) that the pair draws as the very same
+    object: the same cases and expected values, answered by the same (deterministic) file,
+    scored by code that uses no seed — the one result holds under every pair."""
+
+    def __init__(self):
+        self.scored: dict[tuple[Path, int], list] = {}
+
+    @staticmethod
+    def applies(check, first) -> bool:
+        return (check is first and isinstance(check, FunctionCheck) and not check.hidden
+                and not getattr(check, "variant", False))
+
+    def results(self, trusted: InProcess, path: Path, check, first, identity: str, secret: Secret) -> list:
+        if not self.applies(check, first):
+            return trusted.results([check], identity, secret)[0]
+        if (path, id(check)) not in self.scored:
+            self.scored[path, id(check)] = trusted.results([check], identity, secret)[0]
+        return self.scored[path, id(check)]
+
+
 @pytest.mark.parametrize("set_name", SETS)
-def test_a_realistic_mistake_loses_points_under_every_pair(loaded, set_name):
+def test_a_realistic_mistake_loses_points_under_every_pair(loaded, drawn, set_name):
     targets = mistake_targets(set_name)
     if not targets:
         pytest.skip(f"{set_name} has no mistakes file with an # expect: line")
     wrong = {path: loaded(set_name, path) for path, _, _ in targets}
-    drawer = loaded(set_name, trusted_files(set_name)[0])  # the draw depends on the set and the pair only
-    first = drawer.checks(*PAIRS[0][::-1])
+    first = drawn(set_name, 0)  # the draw depends on the set and the pair only
+    once = _PairFree()
     failures, graded = [], 0
     for number, (secret, identity) in enumerate(PAIRS[:MISTAKE_PAIRS_OF.get(set_name, MISTAKE_PAIRS)]):
-        drawn = drawer.checks(identity, secret)
+        checks = drawn(set_name, number)
         for path, prefix, hidden in targets:
             index = next((i for i, c in enumerate(first) if c.name.startswith(prefix) and c.hidden == hidden), None)
             assert index is not None, f"{_label(path)}: no {'hidden' if hidden else 'public'} check starts with {prefix!r}"
             if isinstance(first[index], ExpressionCheck) and number >= MISTAKE_EXPRESSION_PAIRS:
                 continue
-            scored, _ = wrong[path].results([drawn[index]], identity, secret)
+            scored = once.results(wrong[path], path, checks[index], first[index], identity, secret)
             graded += 1
             if scored[0].passed:
                 failures.append(f"{set_name} {_label(path)} secret={secret.value!r} identity={identity!r}\n"
