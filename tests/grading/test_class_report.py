@@ -139,10 +139,11 @@ def test_the_composition_is_what_grading_gave(graded):
 def test_every_record_validates_against_the_schema_file(graded):
     schema = report.record_schema()
     jsonschema.Draft202012Validator.check_schema(schema)
+    validator = jsonschema.Draft202012Validator(schema)  # the schema checked once, above
     for path in graded[1].glob("*.json"):
         data = json.loads(path.read_text())
         report.validate_gradescope(data)  # still a valid results.json
-        jsonschema.validate(data["extra_data"]["record"], schema, cls=jsonschema.Draft202012Validator)
+        validator.validate(data["extra_data"]["record"])
     broken = copy.deepcopy(data["extra_data"]["record"])
     broken["checks"][0]["timed_out"] = "no"
     with pytest.raises(jsonschema.ValidationError):
