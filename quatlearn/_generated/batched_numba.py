@@ -35,26 +35,33 @@ from numba import prange
 
 def multiply(p, q, out):
     """Hamilton product p q. (p: (w, x, y, z); q: (w, x, y, z); derivation 'product')."""
+    rows = out.shape[0] // 4
     rare = 0
-    for i in prange(out.shape[0] // 4):
-        w1 = p[4*i + 0]
-        x1 = p[4*i + 1]
-        y1 = p[4*i + 2]
-        z1 = p[4*i + 3]
-        w2 = q[4*i + 0]
-        x2 = q[4*i + 1]
-        y2 = q[4*i + 2]
-        z2 = q[4*i + 3]
-        if not (isfinite(w1 + x1 + y1 + z1 + w2 + x2 + y2 + z2)):
-            rare += 1
-        out[4*i + 0] = w1*w2 - x1*x2 - y1*y2 - z1*z2
-        out[4*i + 1] = w1*x2 + w2*x1 + y1*z2 - y2*z1
-        out[4*i + 2] = w1*y2 + w2*y1 - x1*z2 + x2*z1
-        out[4*i + 3] = w1*z2 + w2*z1 + x1*y2 - x2*y1
+    for block in prange((rows + 1023) // 1024):
+        start = block * 1024
+        stop = min(start + 1024, rows)
+        p_block = p[4*start:4*stop]
+        q_block = q[4*start:4*stop]
+        out_block = out[4*start:4*stop]
+        for i in range(stop - start):
+            w1 = p_block[4*i + 0]
+            x1 = p_block[4*i + 1]
+            y1 = p_block[4*i + 2]
+            z1 = p_block[4*i + 3]
+            w2 = q_block[4*i + 0]
+            x2 = q_block[4*i + 1]
+            y2 = q_block[4*i + 2]
+            z2 = q_block[4*i + 3]
+            if not (isfinite(w1 + x1 + y1 + z1 + w2 + x2 + y2 + z2)):
+                rare += 1
+            out_block[4*i + 0] = w1*w2 - x1*x2 - y1*y2 - z1*z2
+            out_block[4*i + 1] = w1*x2 + w2*x1 + y1*z2 - y2*z1
+            out_block[4*i + 2] = w1*y2 + w2*y1 - x1*z2 + x2*z1
+            out_block[4*i + 3] = w1*z2 + w2*z1 + x1*y2 - x2*y1
     nonfinite = 0
     zeros = 0
     if rare:
-        for i in range(out.shape[0] // 4):
+        for i in range(rows):
             w1 = p[4*i + 0]
             x1 = p[4*i + 1]
             y1 = p[4*i + 2]
@@ -76,22 +83,28 @@ def multiply(p, q, out):
 
 def conjugate(q, out):
     """Conjugate q*. (q: (w, x, y, z); derivation 'inverse')."""
+    rows = out.shape[0] // 4
     rare = 0
-    for i in prange(out.shape[0] // 4):
-        w = q[4*i + 0]
-        x = q[4*i + 1]
-        y = q[4*i + 2]
-        z = q[4*i + 3]
-        if not (isfinite(w + x + y + z)):
-            rare += 1
-        out[4*i + 0] = w
-        out[4*i + 1] = -x
-        out[4*i + 2] = -y
-        out[4*i + 3] = -z
+    for block in prange((rows + 1023) // 1024):
+        start = block * 1024
+        stop = min(start + 1024, rows)
+        q_block = q[4*start:4*stop]
+        out_block = out[4*start:4*stop]
+        for i in range(stop - start):
+            w = q_block[4*i + 0]
+            x = q_block[4*i + 1]
+            y = q_block[4*i + 2]
+            z = q_block[4*i + 3]
+            if not (isfinite(w + x + y + z)):
+                rare += 1
+            out_block[4*i + 0] = w
+            out_block[4*i + 1] = -x
+            out_block[4*i + 2] = -y
+            out_block[4*i + 3] = -z
     nonfinite = 0
     zeros = 0
     if rare:
-        for i in range(out.shape[0] // 4):
+        for i in range(rows):
             w = q[4*i + 0]
             x = q[4*i + 1]
             y = q[4*i + 2]
@@ -109,20 +122,26 @@ def conjugate(q, out):
 
 def norm(q, out):
     """Magnitude ‖q‖. (q: (w, x, y, z); derivation 'inverse')."""
+    rows = out.shape[0]
     rare = 0
-    for i in prange(out.shape[0]):
-        w = q[4*i + 0]
-        x = q[4*i + 1]
-        y = q[4*i + 2]
-        z = q[4*i + 3]
-        squares_q = w*w + x*x + y*y + z*z
-        if not (squares_q >= 2.409919865102884e-181 and squares_q <= 4.149515568880993e+180):
-            rare += 1
-        out[i] = sqrt(squares_q)
+    for block in prange((rows + 1023) // 1024):
+        start = block * 1024
+        stop = min(start + 1024, rows)
+        q_block = q[4*start:4*stop]
+        out_block = out[start:stop]
+        for i in range(stop - start):
+            w = q_block[4*i + 0]
+            x = q_block[4*i + 1]
+            y = q_block[4*i + 2]
+            z = q_block[4*i + 3]
+            squares_q = w*w + x*x + y*y + z*z
+            if not (squares_q >= 2.409919865102884e-181 and squares_q <= 4.149515568880993e+180):
+                rare += 1
+            out_block[i] = sqrt(squares_q)
     nonfinite = 0
     zeros = 0
     if rare:
-        for i in range(out.shape[0]):
+        for i in range(rows):
             w = q[4*i + 0]
             x = q[4*i + 1]
             y = q[4*i + 2]
@@ -151,24 +170,30 @@ def norm(q, out):
 
 def inverse(q, out):
     """Inverse q*/‖q‖² (q ≠ 0). (q: (w, x, y, z); derivation 'inverse')."""
+    rows = out.shape[0] // 4
     rare = 0
-    for i in prange(out.shape[0] // 4):
-        w = q[4*i + 0]
-        x = q[4*i + 1]
-        y = q[4*i + 2]
-        z = q[4*i + 3]
-        squares_q = w*w + x*x + y*y + z*z
-        if not (squares_q >= 2.409919865102884e-181 and squares_q <= 4.149515568880993e+180):
-            rare += 1
-        tmp0 = 1/squares_q
-        out[4*i + 0] = tmp0*w
-        out[4*i + 1] = -tmp0*x
-        out[4*i + 2] = -tmp0*y
-        out[4*i + 3] = -tmp0*z
+    for block in prange((rows + 1023) // 1024):
+        start = block * 1024
+        stop = min(start + 1024, rows)
+        q_block = q[4*start:4*stop]
+        out_block = out[4*start:4*stop]
+        for i in range(stop - start):
+            w = q_block[4*i + 0]
+            x = q_block[4*i + 1]
+            y = q_block[4*i + 2]
+            z = q_block[4*i + 3]
+            squares_q = w*w + x*x + y*y + z*z
+            if not (squares_q >= 2.409919865102884e-181 and squares_q <= 4.149515568880993e+180):
+                rare += 1
+            tmp0 = 1/squares_q
+            out_block[4*i + 0] = tmp0*w
+            out_block[4*i + 1] = -tmp0*x
+            out_block[4*i + 2] = -tmp0*y
+            out_block[4*i + 3] = -tmp0*z
     nonfinite = 0
     zeros = 0
     if rare:
-        for i in range(out.shape[0] // 4):
+        for i in range(rows):
             w = q[4*i + 0]
             x = q[4*i + 1]
             y = q[4*i + 2]
@@ -204,24 +229,30 @@ def inverse(q, out):
 
 def normalize(q, out):
     """q/‖q‖ (q ≠ 0). (q: (w, x, y, z); derivation 'normalize')."""
+    rows = out.shape[0] // 4
     rare = 0
-    for i in prange(out.shape[0] // 4):
-        w = q[4*i + 0]
-        x = q[4*i + 1]
-        y = q[4*i + 2]
-        z = q[4*i + 3]
-        squares_q = w*w + x*x + y*y + z*z
-        if not (squares_q >= 2.409919865102884e-181 and squares_q <= 4.149515568880993e+180):
-            rare += 1
-        tmp0 = 1/sqrt(squares_q)
-        out[4*i + 0] = tmp0*w
-        out[4*i + 1] = tmp0*x
-        out[4*i + 2] = tmp0*y
-        out[4*i + 3] = tmp0*z
+    for block in prange((rows + 1023) // 1024):
+        start = block * 1024
+        stop = min(start + 1024, rows)
+        q_block = q[4*start:4*stop]
+        out_block = out[4*start:4*stop]
+        for i in range(stop - start):
+            w = q_block[4*i + 0]
+            x = q_block[4*i + 1]
+            y = q_block[4*i + 2]
+            z = q_block[4*i + 3]
+            squares_q = w*w + x*x + y*y + z*z
+            if not (squares_q >= 2.409919865102884e-181 and squares_q <= 4.149515568880993e+180):
+                rare += 1
+            tmp0 = 1/sqrt(squares_q)
+            out_block[4*i + 0] = tmp0*w
+            out_block[4*i + 1] = tmp0*x
+            out_block[4*i + 2] = tmp0*y
+            out_block[4*i + 3] = tmp0*z
     nonfinite = 0
     zeros = 0
     if rare:
-        for i in range(out.shape[0] // 4):
+        for i in range(rows):
             w = q[4*i + 0]
             x = q[4*i + 1]
             y = q[4*i + 2]
@@ -252,30 +283,37 @@ def normalize(q, out):
 
 def rotate(q, v, out):
     """Vector part of q (0, v) q⁻¹ (q ≠ 0). (q: (w, x, y, z); v: (x, y, z); derivation 'point-rotation')."""
+    rows = out.shape[0] // 3
     rare = 0
-    for i in prange(out.shape[0] // 3):
-        w = q[4*i + 0]
-        x = q[4*i + 1]
-        y = q[4*i + 2]
-        z = q[4*i + 3]
-        x_A = v[3*i + 0]
-        y_A = v[3*i + 1]
-        z_A = v[3*i + 2]
-        squares_q = w*w + x*x + y*y + z*z
-        squares_v = x_A*x_A + y_A*y_A + z_A*z_A
-        if not (squares_q >= 2.409919865102884e-181 and squares_q <= 4.149515568880993e+180 and squares_v >= 2.409919865102884e-181 and squares_v <= 4.149515568880993e+180):
-            rare += 1
-        tmp0 = y*z_A - y_A*z
-        tmp1 = x*y_A - x_A*y
-        tmp2 = x*z_A - x_A*z
-        tmp3 = 2/squares_q
-        out[3*i + 0] = tmp3*(tmp0*w + tmp1*y + tmp2*z) + x_A
-        out[3*i + 1] = -tmp3*(-tmp0*z + tmp1*x + tmp2*w) + y_A
-        out[3*i + 2] = -tmp3*(tmp0*y - tmp1*w + tmp2*x) + z_A
+    for block in prange((rows + 1023) // 1024):
+        start = block * 1024
+        stop = min(start + 1024, rows)
+        q_block = q[4*start:4*stop]
+        v_block = v[3*start:3*stop]
+        out_block = out[3*start:3*stop]
+        for i in range(stop - start):
+            w = q_block[4*i + 0]
+            x = q_block[4*i + 1]
+            y = q_block[4*i + 2]
+            z = q_block[4*i + 3]
+            x_A = v_block[3*i + 0]
+            y_A = v_block[3*i + 1]
+            z_A = v_block[3*i + 2]
+            squares_q = w*w + x*x + y*y + z*z
+            squares_v = x_A*x_A + y_A*y_A + z_A*z_A
+            if not (squares_q >= 2.409919865102884e-181 and squares_q <= 4.149515568880993e+180 and squares_v >= 2.409919865102884e-181 and squares_v <= 4.149515568880993e+180):
+                rare += 1
+            tmp0 = y*z_A - y_A*z
+            tmp1 = x*y_A - x_A*y
+            tmp2 = x*z_A - x_A*z
+            tmp3 = 2/squares_q
+            out_block[3*i + 0] = tmp3*(tmp0*w + tmp1*y + tmp2*z) + x_A
+            out_block[3*i + 1] = -tmp3*(-tmp0*z + tmp1*x + tmp2*w) + y_A
+            out_block[3*i + 2] = -tmp3*(tmp0*y - tmp1*w + tmp2*x) + z_A
     nonfinite = 0
     zeros = 0
     if rare:
-        for i in range(out.shape[0] // 3):
+        for i in range(rows):
             w = q[4*i + 0]
             x = q[4*i + 1]
             y = q[4*i + 2]
@@ -328,44 +366,50 @@ def rotate(q, v, out):
 
 def to_matrix(q, out):
     """Rotation matrix of q, row-major (q ≠ 0). (q: (w, x, y, z); derivation 'rotation-matrix')."""
+    rows = out.shape[0] // 9
     rare = 0
-    for i in prange(out.shape[0] // 9):
-        w = q[4*i + 0]
-        x = q[4*i + 1]
-        y = q[4*i + 2]
-        z = q[4*i + 3]
-        squares_q = w*w + x*x + y*y + z*z
-        if not (squares_q >= 2.409919865102884e-181 and squares_q <= 4.149515568880993e+180):
-            rare += 1
-        tmp0 = y*y
-        tmp1 = z*z
-        tmp2 = w*w
-        tmp3 = x*x
-        tmp4 = tmp2 + tmp3
-        tmp5 = 1/(tmp0 + tmp1 + tmp4)
-        tmp6 = -tmp0
-        tmp7 = -tmp1
-        tmp8 = w*z
-        tmp9 = x*y
-        tmp10 = 2*tmp5
-        tmp11 = w*y
-        tmp12 = x*z
-        tmp13 = tmp2 - tmp3
-        tmp14 = w*x
-        tmp15 = y*z
-        out[9*i + 0] = tmp5*(tmp4 + tmp6 + tmp7)
-        out[9*i + 1] = -tmp10*(tmp8 - tmp9)
-        out[9*i + 2] = tmp10*(tmp11 + tmp12)
-        out[9*i + 3] = tmp10*(tmp8 + tmp9)
-        out[9*i + 4] = tmp5*(tmp0 + tmp13 + tmp7)
-        out[9*i + 5] = -tmp10*(tmp14 - tmp15)
-        out[9*i + 6] = -tmp10*(tmp11 - tmp12)
-        out[9*i + 7] = tmp10*(tmp14 + tmp15)
-        out[9*i + 8] = tmp5*(tmp1 + tmp13 + tmp6)
+    for block in prange((rows + 1023) // 1024):
+        start = block * 1024
+        stop = min(start + 1024, rows)
+        q_block = q[4*start:4*stop]
+        out_block = out[9*start:9*stop]
+        for i in range(stop - start):
+            w = q_block[4*i + 0]
+            x = q_block[4*i + 1]
+            y = q_block[4*i + 2]
+            z = q_block[4*i + 3]
+            squares_q = w*w + x*x + y*y + z*z
+            if not (squares_q >= 2.409919865102884e-181 and squares_q <= 4.149515568880993e+180):
+                rare += 1
+            tmp0 = y*y
+            tmp1 = z*z
+            tmp2 = w*w
+            tmp3 = x*x
+            tmp4 = tmp2 + tmp3
+            tmp5 = 1/(tmp0 + tmp1 + tmp4)
+            tmp6 = -tmp0
+            tmp7 = -tmp1
+            tmp8 = w*z
+            tmp9 = x*y
+            tmp10 = 2*tmp5
+            tmp11 = w*y
+            tmp12 = x*z
+            tmp13 = tmp2 - tmp3
+            tmp14 = w*x
+            tmp15 = y*z
+            out_block[9*i + 0] = tmp5*(tmp4 + tmp6 + tmp7)
+            out_block[9*i + 1] = -tmp10*(tmp8 - tmp9)
+            out_block[9*i + 2] = tmp10*(tmp11 + tmp12)
+            out_block[9*i + 3] = tmp10*(tmp8 + tmp9)
+            out_block[9*i + 4] = tmp5*(tmp0 + tmp13 + tmp7)
+            out_block[9*i + 5] = -tmp10*(tmp14 - tmp15)
+            out_block[9*i + 6] = -tmp10*(tmp11 - tmp12)
+            out_block[9*i + 7] = tmp10*(tmp14 + tmp15)
+            out_block[9*i + 8] = tmp5*(tmp1 + tmp13 + tmp6)
     nonfinite = 0
     zeros = 0
     if rare:
-        for i in range(out.shape[0] // 9):
+        for i in range(rows):
             w = q[4*i + 0]
             x = q[4*i + 1]
             y = q[4*i + 2]
@@ -416,25 +460,32 @@ def to_matrix(q, out):
 
 def from_axis_angle(axis, angle, out):
     """cos(β/2) + sin(β/2) a/‖a‖ (a ≠ 0). (axis: (x, y, z); angle: angle in radians; derivation 'axis-angle')."""
+    rows = out.shape[0] // 4
     rare = 0
-    for i in prange(out.shape[0] // 4):
-        a_x = axis[3*i + 0]
-        a_y = axis[3*i + 1]
-        a_z = axis[3*i + 2]
-        beta = angle[i]
-        squares_axis = a_x*a_x + a_y*a_y + a_z*a_z
-        if not (squares_axis >= 2.409919865102884e-181 and squares_axis <= 4.149515568880993e+180 and isfinite(beta)):
-            rare += 1
-        tmp0 = (1/2)*beta
-        tmp1 = sin(tmp0)/sqrt(squares_axis)
-        out[4*i + 0] = cos(tmp0)
-        out[4*i + 1] = a_x*tmp1
-        out[4*i + 2] = a_y*tmp1
-        out[4*i + 3] = a_z*tmp1
+    for block in prange((rows + 1023) // 1024):
+        start = block * 1024
+        stop = min(start + 1024, rows)
+        axis_block = axis[3*start:3*stop]
+        angle_block = angle[start:stop]
+        out_block = out[4*start:4*stop]
+        for i in range(stop - start):
+            a_x = axis_block[3*i + 0]
+            a_y = axis_block[3*i + 1]
+            a_z = axis_block[3*i + 2]
+            beta = angle_block[i]
+            squares_axis = a_x*a_x + a_y*a_y + a_z*a_z
+            if not (squares_axis >= 2.409919865102884e-181 and squares_axis <= 4.149515568880993e+180 and isfinite(beta)):
+                rare += 1
+            tmp0 = (1/2)*beta
+            tmp1 = sin(tmp0)/sqrt(squares_axis)
+            out_block[4*i + 0] = cos(tmp0)
+            out_block[4*i + 1] = a_x*tmp1
+            out_block[4*i + 2] = a_y*tmp1
+            out_block[4*i + 3] = a_z*tmp1
     nonfinite = 0
     zeros = 0
     if rare:
-        for i in range(out.shape[0] // 4):
+        for i in range(rows):
             a_x = axis[3*i + 0]
             a_y = axis[3*i + 1]
             a_z = axis[3*i + 2]
@@ -467,33 +518,41 @@ def from_axis_angle(axis, angle, out):
 
 def from_rpy(roll, pitch, yaw, out):
     """q_z(yaw) q_y(pitch) q_x(roll) (slide 13). (roll: about x, radians; pitch: about y, radians; yaw: about z, radians; derivation 'rpy-to-quaternion')."""
+    rows = out.shape[0] // 4
     rare = 0
-    for i in prange(out.shape[0] // 4):
-        phi = roll[i]
-        theta = pitch[i]
-        psi = yaw[i]
-        if not (isfinite(phi + theta + psi)):
-            rare += 1
-        tmp0 = (1/2)*phi
-        tmp1 = sin(tmp0)
-        tmp2 = (1/2)*psi
-        tmp3 = sin(tmp2)
-        tmp4 = (1/2)*theta
-        tmp5 = sin(tmp4)
-        tmp6 = tmp3*tmp5
-        tmp7 = cos(tmp0)
-        tmp8 = cos(tmp2)
-        tmp9 = cos(tmp4)
-        tmp10 = tmp8*tmp9
-        tmp11 = tmp5*tmp8
-        out[4*i + 0] = tmp1*tmp6 + tmp10*tmp7
-        out[4*i + 1] = tmp1*tmp10 - tmp6*tmp7
-        out[4*i + 2] = tmp1*tmp3*tmp9 + tmp11*tmp7
-        out[4*i + 3] = -tmp1*tmp11 + tmp3*tmp7*tmp9
+    for block in prange((rows + 1023) // 1024):
+        start = block * 1024
+        stop = min(start + 1024, rows)
+        roll_block = roll[start:stop]
+        pitch_block = pitch[start:stop]
+        yaw_block = yaw[start:stop]
+        out_block = out[4*start:4*stop]
+        for i in range(stop - start):
+            phi = roll_block[i]
+            theta = pitch_block[i]
+            psi = yaw_block[i]
+            if not (isfinite(phi + theta + psi)):
+                rare += 1
+            tmp0 = (1/2)*phi
+            tmp1 = sin(tmp0)
+            tmp2 = (1/2)*psi
+            tmp3 = sin(tmp2)
+            tmp4 = (1/2)*theta
+            tmp5 = sin(tmp4)
+            tmp6 = tmp3*tmp5
+            tmp7 = cos(tmp0)
+            tmp8 = cos(tmp2)
+            tmp9 = cos(tmp4)
+            tmp10 = tmp8*tmp9
+            tmp11 = tmp5*tmp8
+            out_block[4*i + 0] = tmp1*tmp6 + tmp10*tmp7
+            out_block[4*i + 1] = tmp1*tmp10 - tmp6*tmp7
+            out_block[4*i + 2] = tmp1*tmp3*tmp9 + tmp11*tmp7
+            out_block[4*i + 3] = -tmp1*tmp11 + tmp3*tmp7*tmp9
     nonfinite = 0
     zeros = 0
     if rare:
-        for i in range(out.shape[0] // 4):
+        for i in range(rows):
             phi = roll[i]
             theta = pitch[i]
             psi = yaw[i]
@@ -522,28 +581,34 @@ def from_rpy(roll, pitch, yaw, out):
 
 def to_rpy_regular(q, out):
     """(roll, pitch, yaw) from the half-angle sums roll ± yaw; any non-zero q. (q: (w, x, y, z); derivation 'rpy-half-angles')."""
+    rows = out.shape[0] // 3
     rare = 0
-    for i in prange(out.shape[0] // 3):
-        w = q[4*i + 0]
-        x = q[4*i + 1]
-        y = q[4*i + 2]
-        z = q[4*i + 3]
-        squares_q = w*w + x*x + y*y + z*z
-        if not (squares_q >= 2.409919865102884e-181 and squares_q <= 4.149515568880993e+180):
-            rare += 1
-        tmp0 = x - z
-        tmp1 = w + y
-        tmp2 = atan2(tmp0, tmp1)
-        tmp3 = x + z
-        tmp4 = w - y
-        tmp5 = atan2(tmp3, tmp4)
-        out[3*i + 0] = tmp2 + tmp5
-        out[3*i + 1] = atan2(2*(w*y - x*z), sqrt(tmp0*tmp0 + tmp1*tmp1)*sqrt(tmp3*tmp3 + tmp4*tmp4))
-        out[3*i + 2] = -tmp2 + tmp5
+    for block in prange((rows + 1023) // 1024):
+        start = block * 1024
+        stop = min(start + 1024, rows)
+        q_block = q[4*start:4*stop]
+        out_block = out[3*start:3*stop]
+        for i in range(stop - start):
+            w = q_block[4*i + 0]
+            x = q_block[4*i + 1]
+            y = q_block[4*i + 2]
+            z = q_block[4*i + 3]
+            squares_q = w*w + x*x + y*y + z*z
+            if not (squares_q >= 2.409919865102884e-181 and squares_q <= 4.149515568880993e+180):
+                rare += 1
+            tmp0 = x - z
+            tmp1 = w + y
+            tmp2 = atan2(tmp0, tmp1)
+            tmp3 = x + z
+            tmp4 = w - y
+            tmp5 = atan2(tmp3, tmp4)
+            out_block[3*i + 0] = tmp2 + tmp5
+            out_block[3*i + 1] = atan2(2*(w*y - x*z), sqrt(tmp0*tmp0 + tmp1*tmp1)*sqrt(tmp3*tmp3 + tmp4*tmp4))
+            out_block[3*i + 2] = -tmp2 + tmp5
     nonfinite = 0
     zeros = 0
     if rare:
-        for i in range(out.shape[0] // 3):
+        for i in range(rows):
             w = q[4*i + 0]
             x = q[4*i + 1]
             y = q[4*i + 2]
@@ -578,22 +643,28 @@ def to_rpy_regular(q, out):
 
 def lock_terms(q, out):
     """((w−y)² + (x+z)², (w+y)² + (x−z)²)/‖q‖²: 1 ∓ sin(pitch); 0 at gimbal lock. (q: (w, x, y, z); derivation 'rpy-half-angles')."""
+    rows = out.shape[0] // 2
     rare = 0
-    for i in prange(out.shape[0] // 2):
-        w = q[4*i + 0]
-        x = q[4*i + 1]
-        y = q[4*i + 2]
-        z = q[4*i + 3]
-        squares_q = w*w + x*x + y*y + z*z
-        if not (squares_q >= 2.409919865102884e-181 and squares_q <= 4.149515568880993e+180):
-            rare += 1
-        tmp0 = 1/squares_q
-        out[2*i + 0] = tmp0*((w - y)*(w - y) + (x + z)*(x + z))
-        out[2*i + 1] = tmp0*((w + y)*(w + y) + (x - z)*(x - z))
+    for block in prange((rows + 1023) // 1024):
+        start = block * 1024
+        stop = min(start + 1024, rows)
+        q_block = q[4*start:4*stop]
+        out_block = out[2*start:2*stop]
+        for i in range(stop - start):
+            w = q_block[4*i + 0]
+            x = q_block[4*i + 1]
+            y = q_block[4*i + 2]
+            z = q_block[4*i + 3]
+            squares_q = w*w + x*x + y*y + z*z
+            if not (squares_q >= 2.409919865102884e-181 and squares_q <= 4.149515568880993e+180):
+                rare += 1
+            tmp0 = 1/squares_q
+            out_block[2*i + 0] = tmp0*((w - y)*(w - y) + (x + z)*(x + z))
+            out_block[2*i + 1] = tmp0*((w + y)*(w + y) + (x - z)*(x - z))
     nonfinite = 0
     zeros = 0
     if rare:
-        for i in range(out.shape[0] // 2):
+        for i in range(rows):
             w = q[4*i + 0]
             x = q[4*i + 1]
             y = q[4*i + 2]
@@ -622,21 +693,27 @@ def lock_terms(q, out):
 
 def gimbal_north(q, out):
     """(roll, π/2, 0) at pitch = +90°. (q: (w, x, y, z); derivation 'quaternion-to-rpy')."""
+    rows = out.shape[0] // 3
     rare = 0
-    for i in prange(out.shape[0] // 3):
-        w = q[4*i + 0]
-        x = q[4*i + 1]
-        y = q[4*i + 2]
-        z = q[4*i + 3]
-        if not (isfinite(w + x + y + z)):
-            rare += 1
-        out[3*i + 0] = 2*atan2(x, w)
-        out[3*i + 1] = (1/2)*pi
-        out[3*i + 2] = 0
+    for block in prange((rows + 1023) // 1024):
+        start = block * 1024
+        stop = min(start + 1024, rows)
+        q_block = q[4*start:4*stop]
+        out_block = out[3*start:3*stop]
+        for i in range(stop - start):
+            w = q_block[4*i + 0]
+            x = q_block[4*i + 1]
+            y = q_block[4*i + 2]
+            z = q_block[4*i + 3]
+            if not (isfinite(w + x + y + z)):
+                rare += 1
+            out_block[3*i + 0] = 2*atan2(x, w)
+            out_block[3*i + 1] = (1/2)*pi
+            out_block[3*i + 2] = 0
     nonfinite = 0
     zeros = 0
     if rare:
-        for i in range(out.shape[0] // 3):
+        for i in range(rows):
             w = q[4*i + 0]
             x = q[4*i + 1]
             y = q[4*i + 2]
@@ -653,21 +730,27 @@ def gimbal_north(q, out):
 
 def gimbal_south(q, out):
     """(roll, −π/2, 0) at pitch = −90°. (q: (w, x, y, z); derivation 'quaternion-to-rpy')."""
+    rows = out.shape[0] // 3
     rare = 0
-    for i in prange(out.shape[0] // 3):
-        w = q[4*i + 0]
-        x = q[4*i + 1]
-        y = q[4*i + 2]
-        z = q[4*i + 3]
-        if not (isfinite(w + x + y + z)):
-            rare += 1
-        out[3*i + 0] = 2*atan2(x, w)
-        out[3*i + 1] = -1/2*pi
-        out[3*i + 2] = 0
+    for block in prange((rows + 1023) // 1024):
+        start = block * 1024
+        stop = min(start + 1024, rows)
+        q_block = q[4*start:4*stop]
+        out_block = out[3*start:3*stop]
+        for i in range(stop - start):
+            w = q_block[4*i + 0]
+            x = q_block[4*i + 1]
+            y = q_block[4*i + 2]
+            z = q_block[4*i + 3]
+            if not (isfinite(w + x + y + z)):
+                rare += 1
+            out_block[3*i + 0] = 2*atan2(x, w)
+            out_block[3*i + 1] = -1/2*pi
+            out_block[3*i + 2] = 0
     nonfinite = 0
     zeros = 0
     if rare:
-        for i in range(out.shape[0] // 3):
+        for i in range(rows):
             w = q[4*i + 0]
             x = q[4*i + 1]
             y = q[4*i + 2]
@@ -684,35 +767,41 @@ def gimbal_south(q, out):
 
 def orthogonality_residual(m, out):
     """mᵀm − I, row-major (zero for a rotation). (m: (m00, m01, …, m22), row-major; derivation 'matrix-to-quaternion')."""
+    rows = out.shape[0] // 9
     rare = 0
-    for i in prange(out.shape[0] // 9):
-        m00 = m[9*i + 0]
-        m01 = m[9*i + 1]
-        m02 = m[9*i + 2]
-        m10 = m[9*i + 3]
-        m11 = m[9*i + 4]
-        m12 = m[9*i + 5]
-        m20 = m[9*i + 6]
-        m21 = m[9*i + 7]
-        m22 = m[9*i + 8]
-        if not (isfinite(m00 + m01 + m02 + m10 + m11 + m12 + m20 + m21 + m22)):
-            rare += 1
-        tmp0 = m00*m01 + m10*m11 + m20*m21
-        tmp1 = m00*m02 + m10*m12 + m20*m22
-        tmp2 = m01*m02 + m11*m12 + m21*m22
-        out[9*i + 0] = m00*m00 + m10*m10 + m20*m20 - 1
-        out[9*i + 1] = tmp0
-        out[9*i + 2] = tmp1
-        out[9*i + 3] = tmp0
-        out[9*i + 4] = m01*m01 + m11*m11 + m21*m21 - 1
-        out[9*i + 5] = tmp2
-        out[9*i + 6] = tmp1
-        out[9*i + 7] = tmp2
-        out[9*i + 8] = m02*m02 + m12*m12 + m22*m22 - 1
+    for block in prange((rows + 1023) // 1024):
+        start = block * 1024
+        stop = min(start + 1024, rows)
+        m_block = m[9*start:9*stop]
+        out_block = out[9*start:9*stop]
+        for i in range(stop - start):
+            m00 = m_block[9*i + 0]
+            m01 = m_block[9*i + 1]
+            m02 = m_block[9*i + 2]
+            m10 = m_block[9*i + 3]
+            m11 = m_block[9*i + 4]
+            m12 = m_block[9*i + 5]
+            m20 = m_block[9*i + 6]
+            m21 = m_block[9*i + 7]
+            m22 = m_block[9*i + 8]
+            if not (isfinite(m00 + m01 + m02 + m10 + m11 + m12 + m20 + m21 + m22)):
+                rare += 1
+            tmp0 = m00*m01 + m10*m11 + m20*m21
+            tmp1 = m00*m02 + m10*m12 + m20*m22
+            tmp2 = m01*m02 + m11*m12 + m21*m22
+            out_block[9*i + 0] = m00*m00 + m10*m10 + m20*m20 - 1
+            out_block[9*i + 1] = tmp0
+            out_block[9*i + 2] = tmp1
+            out_block[9*i + 3] = tmp0
+            out_block[9*i + 4] = m01*m01 + m11*m11 + m21*m21 - 1
+            out_block[9*i + 5] = tmp2
+            out_block[9*i + 6] = tmp1
+            out_block[9*i + 7] = tmp2
+            out_block[9*i + 8] = m02*m02 + m12*m12 + m22*m22 - 1
     nonfinite = 0
     zeros = 0
     if rare:
-        for i in range(out.shape[0] // 9):
+        for i in range(rows):
             m00 = m[9*i + 0]
             m01 = m[9*i + 1]
             m02 = m[9*i + 2]
@@ -743,24 +832,30 @@ def orthogonality_residual(m, out):
 
 def determinant(m, out):
     """det m. (m: (m00, m01, …, m22), row-major; derivation 'matrix-to-quaternion')."""
+    rows = out.shape[0]
     rare = 0
-    for i in prange(out.shape[0]):
-        m00 = m[9*i + 0]
-        m01 = m[9*i + 1]
-        m02 = m[9*i + 2]
-        m10 = m[9*i + 3]
-        m11 = m[9*i + 4]
-        m12 = m[9*i + 5]
-        m20 = m[9*i + 6]
-        m21 = m[9*i + 7]
-        m22 = m[9*i + 8]
-        if not (isfinite(m00 + m01 + m02 + m10 + m11 + m12 + m20 + m21 + m22)):
-            rare += 1
-        out[i] = m00*m11*m22 - m00*m12*m21 - m01*m10*m22 + m01*m12*m20 + m02*m10*m21 - m02*m11*m20
+    for block in prange((rows + 1023) // 1024):
+        start = block * 1024
+        stop = min(start + 1024, rows)
+        m_block = m[9*start:9*stop]
+        out_block = out[start:stop]
+        for i in range(stop - start):
+            m00 = m_block[9*i + 0]
+            m01 = m_block[9*i + 1]
+            m02 = m_block[9*i + 2]
+            m10 = m_block[9*i + 3]
+            m11 = m_block[9*i + 4]
+            m12 = m_block[9*i + 5]
+            m20 = m_block[9*i + 6]
+            m21 = m_block[9*i + 7]
+            m22 = m_block[9*i + 8]
+            if not (isfinite(m00 + m01 + m02 + m10 + m11 + m12 + m20 + m21 + m22)):
+                rare += 1
+            out_block[i] = m00*m11*m22 - m00*m12*m21 - m01*m10*m22 + m01*m12*m20 + m02*m10*m21 - m02*m11*m20
     nonfinite = 0
     zeros = 0
     if rare:
-        for i in range(out.shape[0]):
+        for i in range(rows):
             m00 = m[9*i + 0]
             m01 = m[9*i + 1]
             m02 = m[9*i + 2]
@@ -780,31 +875,37 @@ def determinant(m, out):
 
 def four_squares(m, out):
     """(4w², 4x², 4y², 4z²) of the rotation m: Shepperd's branch is the largest. (m: (m00, m01, …, m22), row-major; derivation 'matrix-to-quaternion')."""
+    rows = out.shape[0] // 4
     rare = 0
-    for i in prange(out.shape[0] // 4):
-        m00 = m[9*i + 0]
-        m01 = m[9*i + 1]
-        m02 = m[9*i + 2]
-        m10 = m[9*i + 3]
-        m11 = m[9*i + 4]
-        m12 = m[9*i + 5]
-        m20 = m[9*i + 6]
-        m21 = m[9*i + 7]
-        m22 = m[9*i + 8]
-        if not (isfinite(m00 + m01 + m02 + m10 + m11 + m12 + m20 + m21 + m22)):
-            rare += 1
-        tmp0 = m00 + 1
-        tmp1 = -m11
-        tmp2 = -m22
-        tmp3 = m00 - 1
-        out[4*i + 0] = m11 + m22 + tmp0
-        out[4*i + 1] = tmp0 + tmp1 + tmp2
-        out[4*i + 2] = -m22 - tmp1 - tmp3
-        out[4*i + 3] = -m11 - tmp2 - tmp3
+    for block in prange((rows + 1023) // 1024):
+        start = block * 1024
+        stop = min(start + 1024, rows)
+        m_block = m[9*start:9*stop]
+        out_block = out[4*start:4*stop]
+        for i in range(stop - start):
+            m00 = m_block[9*i + 0]
+            m01 = m_block[9*i + 1]
+            m02 = m_block[9*i + 2]
+            m10 = m_block[9*i + 3]
+            m11 = m_block[9*i + 4]
+            m12 = m_block[9*i + 5]
+            m20 = m_block[9*i + 6]
+            m21 = m_block[9*i + 7]
+            m22 = m_block[9*i + 8]
+            if not (isfinite(m00 + m01 + m02 + m10 + m11 + m12 + m20 + m21 + m22)):
+                rare += 1
+            tmp0 = m00 + 1
+            tmp1 = -m11
+            tmp2 = -m22
+            tmp3 = m00 - 1
+            out_block[4*i + 0] = m11 + m22 + tmp0
+            out_block[4*i + 1] = tmp0 + tmp1 + tmp2
+            out_block[4*i + 2] = -m22 - tmp1 - tmp3
+            out_block[4*i + 3] = -m11 - tmp2 - tmp3
     nonfinite = 0
     zeros = 0
     if rare:
-        for i in range(out.shape[0] // 4):
+        for i in range(rows):
             m00 = m[9*i + 0]
             m01 = m[9*i + 1]
             m02 = m[9*i + 2]
@@ -831,29 +932,35 @@ def four_squares(m, out):
 
 def from_matrix_w(m, out):
     """Shepperd's branch where |w| is the largest component. (m: (m00, m01, …, m22), row-major; derivation 'matrix-to-quaternion')."""
+    rows = out.shape[0] // 4
     rare = 0
-    for i in prange(out.shape[0] // 4):
-        m00 = m[9*i + 0]
-        m01 = m[9*i + 1]
-        m02 = m[9*i + 2]
-        m10 = m[9*i + 3]
-        m11 = m[9*i + 4]
-        m12 = m[9*i + 5]
-        m20 = m[9*i + 6]
-        m21 = m[9*i + 7]
-        m22 = m[9*i + 8]
-        if not (isfinite(m00 + m01 + m02 + m10 + m11 + m12 + m20 + m21 + m22)):
-            rare += 1
-        tmp0 = sqrt(m00 + m11 + m22 + 1)
-        tmp1 = (1/2)/tmp0
-        out[4*i + 0] = (1/2)*tmp0
-        out[4*i + 1] = -tmp1*(m12 - m21)
-        out[4*i + 2] = tmp1*(m02 - m20)
-        out[4*i + 3] = -tmp1*(m01 - m10)
+    for block in prange((rows + 1023) // 1024):
+        start = block * 1024
+        stop = min(start + 1024, rows)
+        m_block = m[9*start:9*stop]
+        out_block = out[4*start:4*stop]
+        for i in range(stop - start):
+            m00 = m_block[9*i + 0]
+            m01 = m_block[9*i + 1]
+            m02 = m_block[9*i + 2]
+            m10 = m_block[9*i + 3]
+            m11 = m_block[9*i + 4]
+            m12 = m_block[9*i + 5]
+            m20 = m_block[9*i + 6]
+            m21 = m_block[9*i + 7]
+            m22 = m_block[9*i + 8]
+            if not (isfinite(m00 + m01 + m02 + m10 + m11 + m12 + m20 + m21 + m22)):
+                rare += 1
+            tmp0 = sqrt(m00 + m11 + m22 + 1)
+            tmp1 = (1/2)/tmp0
+            out_block[4*i + 0] = (1/2)*tmp0
+            out_block[4*i + 1] = -tmp1*(m12 - m21)
+            out_block[4*i + 2] = tmp1*(m02 - m20)
+            out_block[4*i + 3] = -tmp1*(m01 - m10)
     nonfinite = 0
     zeros = 0
     if rare:
-        for i in range(out.shape[0] // 4):
+        for i in range(rows):
             m00 = m[9*i + 0]
             m01 = m[9*i + 1]
             m02 = m[9*i + 2]
@@ -878,29 +985,35 @@ def from_matrix_w(m, out):
 
 def from_matrix_x(m, out):
     """Shepperd's branch where |x| is the largest component. (m: (m00, m01, …, m22), row-major; derivation 'matrix-to-quaternion')."""
+    rows = out.shape[0] // 4
     rare = 0
-    for i in prange(out.shape[0] // 4):
-        m00 = m[9*i + 0]
-        m01 = m[9*i + 1]
-        m02 = m[9*i + 2]
-        m10 = m[9*i + 3]
-        m11 = m[9*i + 4]
-        m12 = m[9*i + 5]
-        m20 = m[9*i + 6]
-        m21 = m[9*i + 7]
-        m22 = m[9*i + 8]
-        if not (isfinite(m00 + m01 + m02 + m10 + m11 + m12 + m20 + m21 + m22)):
-            rare += 1
-        tmp0 = sqrt(m00 - m11 - m22 + 1)
-        tmp1 = (1/2)/tmp0
-        out[4*i + 0] = -tmp1*(m12 - m21)
-        out[4*i + 1] = (1/2)*tmp0
-        out[4*i + 2] = tmp1*(m01 + m10)
-        out[4*i + 3] = tmp1*(m02 + m20)
+    for block in prange((rows + 1023) // 1024):
+        start = block * 1024
+        stop = min(start + 1024, rows)
+        m_block = m[9*start:9*stop]
+        out_block = out[4*start:4*stop]
+        for i in range(stop - start):
+            m00 = m_block[9*i + 0]
+            m01 = m_block[9*i + 1]
+            m02 = m_block[9*i + 2]
+            m10 = m_block[9*i + 3]
+            m11 = m_block[9*i + 4]
+            m12 = m_block[9*i + 5]
+            m20 = m_block[9*i + 6]
+            m21 = m_block[9*i + 7]
+            m22 = m_block[9*i + 8]
+            if not (isfinite(m00 + m01 + m02 + m10 + m11 + m12 + m20 + m21 + m22)):
+                rare += 1
+            tmp0 = sqrt(m00 - m11 - m22 + 1)
+            tmp1 = (1/2)/tmp0
+            out_block[4*i + 0] = -tmp1*(m12 - m21)
+            out_block[4*i + 1] = (1/2)*tmp0
+            out_block[4*i + 2] = tmp1*(m01 + m10)
+            out_block[4*i + 3] = tmp1*(m02 + m20)
     nonfinite = 0
     zeros = 0
     if rare:
-        for i in range(out.shape[0] // 4):
+        for i in range(rows):
             m00 = m[9*i + 0]
             m01 = m[9*i + 1]
             m02 = m[9*i + 2]
@@ -925,29 +1038,35 @@ def from_matrix_x(m, out):
 
 def from_matrix_y(m, out):
     """Shepperd's branch where |y| is the largest component. (m: (m00, m01, …, m22), row-major; derivation 'matrix-to-quaternion')."""
+    rows = out.shape[0] // 4
     rare = 0
-    for i in prange(out.shape[0] // 4):
-        m00 = m[9*i + 0]
-        m01 = m[9*i + 1]
-        m02 = m[9*i + 2]
-        m10 = m[9*i + 3]
-        m11 = m[9*i + 4]
-        m12 = m[9*i + 5]
-        m20 = m[9*i + 6]
-        m21 = m[9*i + 7]
-        m22 = m[9*i + 8]
-        if not (isfinite(m00 + m01 + m02 + m10 + m11 + m12 + m20 + m21 + m22)):
-            rare += 1
-        tmp0 = sqrt(-m00 + m11 - m22 + 1)
-        tmp1 = (1/2)/tmp0
-        out[4*i + 0] = tmp1*(m02 - m20)
-        out[4*i + 1] = tmp1*(m01 + m10)
-        out[4*i + 2] = (1/2)*tmp0
-        out[4*i + 3] = tmp1*(m12 + m21)
+    for block in prange((rows + 1023) // 1024):
+        start = block * 1024
+        stop = min(start + 1024, rows)
+        m_block = m[9*start:9*stop]
+        out_block = out[4*start:4*stop]
+        for i in range(stop - start):
+            m00 = m_block[9*i + 0]
+            m01 = m_block[9*i + 1]
+            m02 = m_block[9*i + 2]
+            m10 = m_block[9*i + 3]
+            m11 = m_block[9*i + 4]
+            m12 = m_block[9*i + 5]
+            m20 = m_block[9*i + 6]
+            m21 = m_block[9*i + 7]
+            m22 = m_block[9*i + 8]
+            if not (isfinite(m00 + m01 + m02 + m10 + m11 + m12 + m20 + m21 + m22)):
+                rare += 1
+            tmp0 = sqrt(-m00 + m11 - m22 + 1)
+            tmp1 = (1/2)/tmp0
+            out_block[4*i + 0] = tmp1*(m02 - m20)
+            out_block[4*i + 1] = tmp1*(m01 + m10)
+            out_block[4*i + 2] = (1/2)*tmp0
+            out_block[4*i + 3] = tmp1*(m12 + m21)
     nonfinite = 0
     zeros = 0
     if rare:
-        for i in range(out.shape[0] // 4):
+        for i in range(rows):
             m00 = m[9*i + 0]
             m01 = m[9*i + 1]
             m02 = m[9*i + 2]
@@ -972,29 +1091,35 @@ def from_matrix_y(m, out):
 
 def from_matrix_z(m, out):
     """Shepperd's branch where |z| is the largest component. (m: (m00, m01, …, m22), row-major; derivation 'matrix-to-quaternion')."""
+    rows = out.shape[0] // 4
     rare = 0
-    for i in prange(out.shape[0] // 4):
-        m00 = m[9*i + 0]
-        m01 = m[9*i + 1]
-        m02 = m[9*i + 2]
-        m10 = m[9*i + 3]
-        m11 = m[9*i + 4]
-        m12 = m[9*i + 5]
-        m20 = m[9*i + 6]
-        m21 = m[9*i + 7]
-        m22 = m[9*i + 8]
-        if not (isfinite(m00 + m01 + m02 + m10 + m11 + m12 + m20 + m21 + m22)):
-            rare += 1
-        tmp0 = sqrt(-m00 - m11 + m22 + 1)
-        tmp1 = (1/2)/tmp0
-        out[4*i + 0] = -tmp1*(m01 - m10)
-        out[4*i + 1] = tmp1*(m02 + m20)
-        out[4*i + 2] = tmp1*(m12 + m21)
-        out[4*i + 3] = (1/2)*tmp0
+    for block in prange((rows + 1023) // 1024):
+        start = block * 1024
+        stop = min(start + 1024, rows)
+        m_block = m[9*start:9*stop]
+        out_block = out[4*start:4*stop]
+        for i in range(stop - start):
+            m00 = m_block[9*i + 0]
+            m01 = m_block[9*i + 1]
+            m02 = m_block[9*i + 2]
+            m10 = m_block[9*i + 3]
+            m11 = m_block[9*i + 4]
+            m12 = m_block[9*i + 5]
+            m20 = m_block[9*i + 6]
+            m21 = m_block[9*i + 7]
+            m22 = m_block[9*i + 8]
+            if not (isfinite(m00 + m01 + m02 + m10 + m11 + m12 + m20 + m21 + m22)):
+                rare += 1
+            tmp0 = sqrt(-m00 - m11 + m22 + 1)
+            tmp1 = (1/2)/tmp0
+            out_block[4*i + 0] = -tmp1*(m01 - m10)
+            out_block[4*i + 1] = tmp1*(m02 + m20)
+            out_block[4*i + 2] = tmp1*(m12 + m21)
+            out_block[4*i + 3] = (1/2)*tmp0
     nonfinite = 0
     zeros = 0
     if rare:
-        for i in range(out.shape[0] // 4):
+        for i in range(rows):
             m00 = m[9*i + 0]
             m01 = m[9*i + 1]
             m02 = m[9*i + 2]
@@ -1019,20 +1144,26 @@ def from_matrix_z(m, out):
 
 def rotation_angle(q, out):
     """2 atan2(‖v‖, w), in [0, 2π]. (q: (w, x, y, z); derivation 'axis-angle-from-quaternion')."""
+    rows = out.shape[0]
     rare = 0
-    for i in prange(out.shape[0]):
-        w = q[4*i + 0]
-        x = q[4*i + 1]
-        y = q[4*i + 2]
-        z = q[4*i + 3]
-        squares_q = w*w + x*x + y*y + z*z
-        if not (squares_q >= 2.409919865102884e-181 and squares_q <= 4.149515568880993e+180):
-            rare += 1
-        out[i] = 2*atan2(sqrt(x*x + y*y + z*z), w)
+    for block in prange((rows + 1023) // 1024):
+        start = block * 1024
+        stop = min(start + 1024, rows)
+        q_block = q[4*start:4*stop]
+        out_block = out[start:stop]
+        for i in range(stop - start):
+            w = q_block[4*i + 0]
+            x = q_block[4*i + 1]
+            y = q_block[4*i + 2]
+            z = q_block[4*i + 3]
+            squares_q = w*w + x*x + y*y + z*z
+            if not (squares_q >= 2.409919865102884e-181 and squares_q <= 4.149515568880993e+180):
+                rare += 1
+            out_block[i] = 2*atan2(sqrt(x*x + y*y + z*z), w)
     nonfinite = 0
     zeros = 0
     if rare:
-        for i in range(out.shape[0]):
+        for i in range(rows):
             w = q[4*i + 0]
             x = q[4*i + 1]
             y = q[4*i + 2]
@@ -1059,23 +1190,29 @@ def rotation_angle(q, out):
 
 def rotation_axis(q, out):
     """v/‖v‖ (v ≠ 0). (q: (w, x, y, z); derivation 'axis-angle-from-quaternion')."""
+    rows = out.shape[0] // 3
     rare = 0
-    for i in prange(out.shape[0] // 3):
-        w = q[4*i + 0]
-        x = q[4*i + 1]
-        y = q[4*i + 2]
-        z = q[4*i + 3]
-        squares_q = x*x + y*y + z*z
-        if not (squares_q >= 2.409919865102884e-181 and squares_q <= 4.149515568880993e+180 and isfinite(w)):
-            rare += 1
-        tmp0 = 1/sqrt(squares_q)
-        out[3*i + 0] = tmp0*x
-        out[3*i + 1] = tmp0*y
-        out[3*i + 2] = tmp0*z
+    for block in prange((rows + 1023) // 1024):
+        start = block * 1024
+        stop = min(start + 1024, rows)
+        q_block = q[4*start:4*stop]
+        out_block = out[3*start:3*stop]
+        for i in range(stop - start):
+            w = q_block[4*i + 0]
+            x = q_block[4*i + 1]
+            y = q_block[4*i + 2]
+            z = q_block[4*i + 3]
+            squares_q = x*x + y*y + z*z
+            if not (squares_q >= 2.409919865102884e-181 and squares_q <= 4.149515568880993e+180 and isfinite(w)):
+                rare += 1
+            tmp0 = 1/sqrt(squares_q)
+            out_block[3*i + 0] = tmp0*x
+            out_block[3*i + 1] = tmp0*y
+            out_block[3*i + 2] = tmp0*z
     nonfinite = 0
     zeros = 0
     if rare:
-        for i in range(out.shape[0] // 3):
+        for i in range(rows):
             w = q[4*i + 0]
             x = q[4*i + 1]
             y = q[4*i + 2]
@@ -1106,23 +1243,30 @@ def rotation_axis(q, out):
 
 def dot(q0, q1, out):
     """q0 · q1. (q0: (w, x, y, z); q1: (w, x, y, z); derivation 'slerp')."""
+    rows = out.shape[0]
     rare = 0
-    for i in prange(out.shape[0]):
-        w0 = q0[4*i + 0]
-        x0 = q0[4*i + 1]
-        y0 = q0[4*i + 2]
-        z0 = q0[4*i + 3]
-        w1 = q1[4*i + 0]
-        x1 = q1[4*i + 1]
-        y1 = q1[4*i + 2]
-        z1 = q1[4*i + 3]
-        if not (isfinite(w0 + x0 + y0 + z0 + w1 + x1 + y1 + z1)):
-            rare += 1
-        out[i] = w0*w1 + x0*x1 + y0*y1 + z0*z1
+    for block in prange((rows + 1023) // 1024):
+        start = block * 1024
+        stop = min(start + 1024, rows)
+        q0_block = q0[4*start:4*stop]
+        q1_block = q1[4*start:4*stop]
+        out_block = out[start:stop]
+        for i in range(stop - start):
+            w0 = q0_block[4*i + 0]
+            x0 = q0_block[4*i + 1]
+            y0 = q0_block[4*i + 2]
+            z0 = q0_block[4*i + 3]
+            w1 = q1_block[4*i + 0]
+            x1 = q1_block[4*i + 1]
+            y1 = q1_block[4*i + 2]
+            z1 = q1_block[4*i + 3]
+            if not (isfinite(w0 + x0 + y0 + z0 + w1 + x1 + y1 + z1)):
+                rare += 1
+            out_block[i] = w0*w1 + x0*x1 + y0*y1 + z0*z1
     nonfinite = 0
     zeros = 0
     if rare:
-        for i in range(out.shape[0]):
+        for i in range(rows):
             w0 = q0[4*i + 0]
             x0 = q0[4*i + 1]
             y0 = q0[4*i + 2]
@@ -1141,23 +1285,30 @@ def dot(q0, q1, out):
 
 def slerp_angle(q0, q1, out):
     """Ω = acos(q0 · q1), unit q0, q1. (q0: (w, x, y, z); q1: (w, x, y, z); derivation 'slerp')."""
+    rows = out.shape[0]
     rare = 0
-    for i in prange(out.shape[0]):
-        w0 = q0[4*i + 0]
-        x0 = q0[4*i + 1]
-        y0 = q0[4*i + 2]
-        z0 = q0[4*i + 3]
-        w1 = q1[4*i + 0]
-        x1 = q1[4*i + 1]
-        y1 = q1[4*i + 2]
-        z1 = q1[4*i + 3]
-        if not (isfinite(w0 + x0 + y0 + z0 + w1 + x1 + y1 + z1)):
-            rare += 1
-        out[i] = 2*atan2(sqrt((w0 - w1)*(w0 - w1) + (x0 - x1)*(x0 - x1) + (y0 - y1)*(y0 - y1) + (z0 - z1)*(z0 - z1)), sqrt((w0 + w1)*(w0 + w1) + (x0 + x1)*(x0 + x1) + (y0 + y1)*(y0 + y1) + (z0 + z1)*(z0 + z1)))
+    for block in prange((rows + 1023) // 1024):
+        start = block * 1024
+        stop = min(start + 1024, rows)
+        q0_block = q0[4*start:4*stop]
+        q1_block = q1[4*start:4*stop]
+        out_block = out[start:stop]
+        for i in range(stop - start):
+            w0 = q0_block[4*i + 0]
+            x0 = q0_block[4*i + 1]
+            y0 = q0_block[4*i + 2]
+            z0 = q0_block[4*i + 3]
+            w1 = q1_block[4*i + 0]
+            x1 = q1_block[4*i + 1]
+            y1 = q1_block[4*i + 2]
+            z1 = q1_block[4*i + 3]
+            if not (isfinite(w0 + x0 + y0 + z0 + w1 + x1 + y1 + z1)):
+                rare += 1
+            out_block[i] = 2*atan2(sqrt((w0 - w1)*(w0 - w1) + (x0 - x1)*(x0 - x1) + (y0 - y1)*(y0 - y1) + (z0 - z1)*(z0 - z1)), sqrt((w0 + w1)*(w0 + w1) + (x0 + x1)*(x0 + x1) + (y0 + y1)*(y0 + y1) + (z0 + z1)*(z0 + z1)))
     nonfinite = 0
     zeros = 0
     if rare:
-        for i in range(out.shape[0]):
+        for i in range(rows):
             w0 = q0[4*i + 0]
             x0 = q0[4*i + 1]
             y0 = q0[4*i + 2]
@@ -1176,31 +1327,40 @@ def slerp_angle(q0, q1, out):
 
 def slerp_formula(q0, q1, fraction, omega, out):
     """(sin((1−t)Ω) q0 + sin(tΩ) q1)/sin Ω (Ω ≠ 0). (q0: (w, x, y, z); q1: (w, x, y, z); fraction: t in [0, 1]; omega: angle, radians; derivation 'slerp')."""
+    rows = out.shape[0] // 4
     rare = 0
-    for i in prange(out.shape[0] // 4):
-        w0 = q0[4*i + 0]
-        x0 = q0[4*i + 1]
-        y0 = q0[4*i + 2]
-        z0 = q0[4*i + 3]
-        w1 = q1[4*i + 0]
-        x1 = q1[4*i + 1]
-        y1 = q1[4*i + 2]
-        z1 = q1[4*i + 3]
-        t = fraction[i]
-        Omega = omega[i]
-        if not (isfinite(w0 + x0 + y0 + z0 + w1 + x1 + y1 + z1 + t + Omega)):
-            rare += 1
-        tmp0 = 1/sin(Omega)
-        tmp1 = sin(Omega*t)
-        tmp2 = sin(Omega*(t - 1))
-        out[4*i + 0] = -tmp0*(-tmp1*w1 + tmp2*w0)
-        out[4*i + 1] = -tmp0*(-tmp1*x1 + tmp2*x0)
-        out[4*i + 2] = -tmp0*(-tmp1*y1 + tmp2*y0)
-        out[4*i + 3] = -tmp0*(-tmp1*z1 + tmp2*z0)
+    for block in prange((rows + 1023) // 1024):
+        start = block * 1024
+        stop = min(start + 1024, rows)
+        q0_block = q0[4*start:4*stop]
+        q1_block = q1[4*start:4*stop]
+        fraction_block = fraction[start:stop]
+        omega_block = omega[start:stop]
+        out_block = out[4*start:4*stop]
+        for i in range(stop - start):
+            w0 = q0_block[4*i + 0]
+            x0 = q0_block[4*i + 1]
+            y0 = q0_block[4*i + 2]
+            z0 = q0_block[4*i + 3]
+            w1 = q1_block[4*i + 0]
+            x1 = q1_block[4*i + 1]
+            y1 = q1_block[4*i + 2]
+            z1 = q1_block[4*i + 3]
+            t = fraction_block[i]
+            Omega = omega_block[i]
+            if not (isfinite(w0 + x0 + y0 + z0 + w1 + x1 + y1 + z1 + t + Omega)):
+                rare += 1
+            tmp0 = 1/sin(Omega)
+            tmp1 = sin(Omega*t)
+            tmp2 = sin(Omega*(t - 1))
+            out_block[4*i + 0] = -tmp0*(-tmp1*w1 + tmp2*w0)
+            out_block[4*i + 1] = -tmp0*(-tmp1*x1 + tmp2*x0)
+            out_block[4*i + 2] = -tmp0*(-tmp1*y1 + tmp2*y0)
+            out_block[4*i + 3] = -tmp0*(-tmp1*z1 + tmp2*z0)
     nonfinite = 0
     zeros = 0
     if rare:
-        for i in range(out.shape[0] // 4):
+        for i in range(rows):
             w0 = q0[4*i + 0]
             x0 = q0[4*i + 1]
             y0 = q0[4*i + 2]
@@ -1227,27 +1387,35 @@ def slerp_formula(q0, q1, fraction, omega, out):
 
 def slerp_small_angle(q0, q1, fraction, out):
     """The Ω → 0 limit of the slerp formula: (1 − t) q0 + t q1. (q0: (w, x, y, z); q1: (w, x, y, z); fraction: t in [0, 1]; derivation 'slerp')."""
+    rows = out.shape[0] // 4
     rare = 0
-    for i in prange(out.shape[0] // 4):
-        w0 = q0[4*i + 0]
-        x0 = q0[4*i + 1]
-        y0 = q0[4*i + 2]
-        z0 = q0[4*i + 3]
-        w1 = q1[4*i + 0]
-        x1 = q1[4*i + 1]
-        y1 = q1[4*i + 2]
-        z1 = q1[4*i + 3]
-        t = fraction[i]
-        if not (isfinite(w0 + x0 + y0 + z0 + w1 + x1 + y1 + z1 + t)):
-            rare += 1
-        out[4*i + 0] = -t*w0 + t*w1 + w0
-        out[4*i + 1] = -t*x0 + t*x1 + x0
-        out[4*i + 2] = -t*y0 + t*y1 + y0
-        out[4*i + 3] = -t*z0 + t*z1 + z0
+    for block in prange((rows + 1023) // 1024):
+        start = block * 1024
+        stop = min(start + 1024, rows)
+        q0_block = q0[4*start:4*stop]
+        q1_block = q1[4*start:4*stop]
+        fraction_block = fraction[start:stop]
+        out_block = out[4*start:4*stop]
+        for i in range(stop - start):
+            w0 = q0_block[4*i + 0]
+            x0 = q0_block[4*i + 1]
+            y0 = q0_block[4*i + 2]
+            z0 = q0_block[4*i + 3]
+            w1 = q1_block[4*i + 0]
+            x1 = q1_block[4*i + 1]
+            y1 = q1_block[4*i + 2]
+            z1 = q1_block[4*i + 3]
+            t = fraction_block[i]
+            if not (isfinite(w0 + x0 + y0 + z0 + w1 + x1 + y1 + z1 + t)):
+                rare += 1
+            out_block[4*i + 0] = -t*w0 + t*w1 + w0
+            out_block[4*i + 1] = -t*x0 + t*x1 + x0
+            out_block[4*i + 2] = -t*y0 + t*y1 + y0
+            out_block[4*i + 3] = -t*z0 + t*z1 + z0
     nonfinite = 0
     zeros = 0
     if rare:
-        for i in range(out.shape[0] // 4):
+        for i in range(rows):
             w0 = q0[4*i + 0]
             x0 = q0[4*i + 1]
             y0 = q0[4*i + 2]

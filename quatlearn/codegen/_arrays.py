@@ -18,25 +18,26 @@ def _element(name: str, index: str, size: int, position: int) -> str:
 
 
 def array_body(kernel: Kernel, printer, index: str, loaded, prologue: list[str],
-               rescale) -> list[str]:
+               rescale, suffix: str = "") -> list[str]:
     """Lines that load components, run the range prologue, compute and store the outputs.
 
     ``index`` is ``"..."`` (NumPy: components on the last axis) or ``"i"`` (Numba: flat
     C-contiguous rows, component k of row i at ``size*i + k`` with a literal ``size``,
     which lets LLVM vectorise the loop). ``loaded``: the symbols to read; ``prologue``:
     lines between loading and the formulas; ``rescale(targets)``: lines that scale the
-    stored outputs back (see ``Kernel.output_scale``).
+    stored outputs back (see ``Kernel.output_scale``); ``suffix``: appended to every
+    array's name (the Numba kernels index per-block views ``q_block``, ``out_block``).
     """
     lines = []
     for argument in kernel.spec.arguments:
         for position, symbol in enumerate(argument.symbols):
             if symbol in loaded:
-                lines.append(f"{symbol.name} = {_element(argument.name, index, argument.size, position)}")
+                lines.append(f"{symbol.name} = {_element(argument.name + suffix, index, argument.size, position)}")
     lines += prologue
     lines += [f"{t.name} = {printer.doprint(e)}" for t, e in kernel.temporaries]
     size = kernel.spec.output_size
     whole = "out[...]" if index == "..." and not size else None  # assign into, not rebind
-    targets = [whole or _element("out", index, size, position) for position in range(len(kernel.outputs))]
+    targets = [whole or _element("out" + suffix, index, size, position) for position in range(len(kernel.outputs))]
     lines += [f"{t} = {printer.doprint(e)}" for t, e in zip(targets, kernel.outputs)]
     return lines + rescale(targets)
 

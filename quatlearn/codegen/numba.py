@@ -88,33 +88,56 @@ def _rescale(kernel: Kernel, targets: list[str]) -> list[str]:
 
 
 MAX_FLOAT = 1.7976931348623157e308
+#: rows per block of the ordinary loop (see :func:`emit_function`)
+BLOCK = 1024
+BLOCK_SUFFIX = "_block"
 
 
 def _indent(lines: list[str], depth: int) -> str:
     return "\n".join(" " * (4 * depth) + line for line in lines)
 
 
+def _views(kernel: Kernel) -> list[str]:
+    """One block's rows of every array, as views (``q_block = q[4*start:4*stop]``)."""
+    sized = [(a.name, a.size) for a in kernel.spec.arguments] + [("out", kernel.spec.output_size)]
+    return [f"{name}{BLOCK_SUFFIX} = {name}[{f'{size}*' if size else ''}start:{f'{size}*' if size else ''}stop]"
+            for name, size in sized]
+
+
 def emit_function(kernel: Kernel, printer: LoopPrinter) -> str:
     """Two loops: the ordinary one (plain formulas, counting rows that fail the range
     test; no calls, so LLVM may vectorise it) and, only when some row failed, a serial
-    loop that redoes exactly those rows with the rare-path prologue."""
+    loop that redoes exactly those rows with the rare-path prologue.
+
+    The ordinary loop runs over blocks of :data:`BLOCK` rows (``prange``) and, inside a
+    block, over views of its rows from index 0: a ``prange`` index is not known to be
+    non-negative, so indexing with it keeps Python's wrap-around test for negative indices
+    on every load and store, which stops LLVM from vectorising; an index counting from 0
+    has no such test."""
     loaded = kernel.used_symbols() | set(kernel.finite_symbols())
     test = _in_range(kernel)
     squares_lines = [f"{s.squares} = {squares(s.symbols)}" for s in kernel.scaled]
     ordinary = array_body(kernel, printer, "i", loaded,
-                          squares_lines + [f"if not ({test}):", "    rare += 1"], lambda t: [])
+                          squares_lines + [f"if not ({test}):", "    rare += 1"], lambda t: [],
+                          suffix=BLOCK_SUFFIX)
     redo = array_body(kernel, printer, "i", loaded,
                       squares_lines + [f"if {test}:", "    continue"] + _rare_prologue(kernel),
                       lambda t: _rescale(kernel, t))
     return (
         f"def {kernel.name}({signature(kernel)}):\n"
         f"    {docstring(kernel)}\n"
+        f"    rows = {rows(kernel)}\n"
         "    rare = 0\n"
-        f"    for i in prange({rows(kernel)}):\n{_indent(ordinary, 2)}\n"
+        f"    for block in prange((rows + {BLOCK - 1}) // {BLOCK}):\n"
+        f"        start = block * {BLOCK}\n"
+        f"        stop = min(start + {BLOCK}, rows)\n"
+        f"{_indent(_views(kernel), 2)}\n"
+        f"        for i in range(stop - start):\n{_indent(ordinary, 3)}\n"
         "    nonfinite = 0\n"
         "    zeros = 0\n"
         "    if rare:\n"
-        f"        for i in range({rows(kernel)}):\n{_indent(redo, 3)}\n"
+        "        for i in range(rows):\n"
+        f"{_indent(redo, 3)}\n"
         "    return nonfinite, zeros\n"
     )
 
