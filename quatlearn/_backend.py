@@ -8,9 +8,12 @@ where neither is writable the kernel is compiled without a cache instead of fail
 
 Each generated kernel is one ``prange`` loop, compiled twice: batches of at least
 :data:`PARALLEL_THRESHOLD` rows use it compiled with ``parallel=True``; smaller ones the
-same source compiled serially (``prange`` is then ``range``), whose call overhead is lower. Kernels keep strict IEEE arithmetic
-(no fast-math, no fused multiply-add), so every target rounds the same way: the batched
-product of two unit-basis quaternions is exact, as it is in Python and C. They are
+same source compiled serially (``prange`` is then ``range``), whose call overhead is lower.
+Kernels keep strict IEEE arithmetic (no fast-math, no fused multiply-add), so every
+target rounds the same way: the batched product of two unit-basis quaternions is exact,
+as it is in Python and C. The one exception is sin/cos: the kernels evaluate them as
+vectorisable polynomials (:mod:`quatlearn.codegen.sincos`, within an ulp of the exact
+value, like ``math.sin``), which may round to the neighbouring double. They are
 compiled with ``error_model="numpy"`` (a division by zero gives inf or NaN instead of
 raising), as ``parallel=True`` does anyway: zero and non-finite inputs are counted by the
 kernels themselves and reported by ``quatlearn._batched``.

@@ -30,7 +30,69 @@
 
 from math import atan2, cos, frexp, isfinite, ldexp, pi, sin, sqrt
 
-from numba import prange
+from numba import njit, prange
+
+
+@njit(inline="always", error_model="numpy")
+def reduce_half_pi(x):
+    """x − k·π/2 as hi + lo, and the quadrant k − 4·round(k/4) ∈ {−2, −1, 0, 1, 2}."""
+    k = (x*0.6366197723675814 + 6755399441055744.0) - 6755399441055744.0
+    r0 = x - k*1.5707963267341256
+    t = k*6.077100506303966e-11
+    r1 = r0 - t
+    lo = (r0 - r1) - t
+    t = k*2.0222662487959506e-21
+    hi = r1 - t
+    lo = ((r1 - hi) - t) + lo
+    return hi, lo, k - 4*((k*0.25 + 6755399441055744.0) - 6755399441055744.0)
+
+
+@njit(inline="always", error_model="numpy")
+def sin_reduced(hi, lo):
+    """sin(hi + lo) for |hi| ≤ π/4."""
+    u = hi*hi
+    p = 1.5918129294866608e-10
+    p = p*u + -2.5051131845003624e-08
+    p = p*u + 2.755731610255244e-06
+    p = p*u + -0.00019841269836758574
+    p = p*u + 0.008333333333330948
+    p = p*u + -0.16666666666666666
+    return hi + (hi*u*p + lo*(1 - 0.5*u))
+
+
+@njit(inline="always", error_model="numpy")
+def cos_reduced(hi, lo):
+    """cos(hi + lo) for |hi| ≤ π/4 (1 − u/2 compensated)."""
+    u = hi*hi
+    p = -1.1382632425521717e-11
+    p = p*u + 2.08761462684032e-09
+    p = p*u + -2.7557317271729793e-07
+    p = p*u + 2.480158729876569e-05
+    p = p*u + -0.0013888888888887398
+    p = p*u + 0.041666666666666664
+    half = 0.5*u
+    w = 1 - half
+    return w + (((1 - w) - half) + (u*u*p - hi*lo))
+
+
+@njit(inline="always", error_model="numpy")
+def sin_fast(x):
+    """sin x for |x| ≤ 1024.0 (see quatlearn.codegen.sincos)."""
+    hi, lo, quadrant = reduce_half_pi(x)
+    s = sin_reduced(hi, lo)
+    c = cos_reduced(hi, lo)
+    value = c if quadrant == 1 or quadrant == -1 else s
+    return -value if quadrant < 0 or quadrant > 1.5 else value
+
+
+@njit(inline="always", error_model="numpy")
+def cos_fast(x):
+    """cos x for |x| ≤ 1024.0 (see quatlearn.codegen.sincos)."""
+    hi, lo, quadrant = reduce_half_pi(x)
+    s = sin_reduced(hi, lo)
+    c = cos_reduced(hi, lo)
+    value = s if quadrant == 1 or quadrant == -1 else c
+    return -value if quadrant > 0.5 or quadrant < -1.5 else value
 
 
 def multiply(p, q, out):
@@ -474,11 +536,11 @@ def from_axis_angle(axis, angle, out):
             a_z = axis_block[3*i + 2]
             beta = angle_block[i]
             squares_axis = a_x*a_x + a_y*a_y + a_z*a_z
-            if not (squares_axis >= 2.409919865102884e-181 and squares_axis <= 4.149515568880993e+180 and isfinite(beta)):
+            if not (squares_axis >= 2.409919865102884e-181 and squares_axis <= 4.149515568880993e+180 and isfinite(beta) and abs((1/2)*beta) <= 1024.0):
                 rare += 1
             tmp0 = (1/2)*beta
-            tmp1 = sin(tmp0)/sqrt(squares_axis)
-            out_block[4*i + 0] = cos(tmp0)
+            tmp1 = sin_fast(tmp0)/sqrt(squares_axis)
+            out_block[4*i + 0] = cos_fast(tmp0)
             out_block[4*i + 1] = a_x*tmp1
             out_block[4*i + 2] = a_y*tmp1
             out_block[4*i + 3] = a_z*tmp1
@@ -491,7 +553,7 @@ def from_axis_angle(axis, angle, out):
             a_z = axis[3*i + 2]
             beta = angle[i]
             squares_axis = a_x*a_x + a_y*a_y + a_z*a_z
-            if squares_axis >= 2.409919865102884e-181 and squares_axis <= 4.149515568880993e+180 and isfinite(beta):
+            if squares_axis >= 2.409919865102884e-181 and squares_axis <= 4.149515568880993e+180 and isfinite(beta) and abs((1/2)*beta) <= 1024.0:
                 continue
             exponent_axis = 0
             if not (isfinite(a_x) and isfinite(a_y) and isfinite(a_z)):
@@ -531,18 +593,18 @@ def from_rpy(roll, pitch, yaw, out):
             phi = roll_block[i]
             theta = pitch_block[i]
             psi = yaw_block[i]
-            if not (isfinite(phi + theta + psi)):
+            if not (isfinite(phi + theta + psi) and abs((1/2)*phi) <= 1024.0 and abs((1/2)*psi) <= 1024.0 and abs((1/2)*theta) <= 1024.0):
                 rare += 1
             tmp0 = (1/2)*phi
-            tmp1 = sin(tmp0)
+            tmp1 = sin_fast(tmp0)
             tmp2 = (1/2)*psi
-            tmp3 = sin(tmp2)
+            tmp3 = sin_fast(tmp2)
             tmp4 = (1/2)*theta
-            tmp5 = sin(tmp4)
+            tmp5 = sin_fast(tmp4)
             tmp6 = tmp3*tmp5
-            tmp7 = cos(tmp0)
-            tmp8 = cos(tmp2)
-            tmp9 = cos(tmp4)
+            tmp7 = cos_fast(tmp0)
+            tmp8 = cos_fast(tmp2)
+            tmp9 = cos_fast(tmp4)
             tmp10 = tmp8*tmp9
             tmp11 = tmp5*tmp8
             out_block[4*i + 0] = tmp1*tmp6 + tmp10*tmp7
@@ -556,7 +618,7 @@ def from_rpy(roll, pitch, yaw, out):
             phi = roll[i]
             theta = pitch[i]
             psi = yaw[i]
-            if isfinite(phi + theta + psi):
+            if isfinite(phi + theta + psi) and abs((1/2)*phi) <= 1024.0 and abs((1/2)*psi) <= 1024.0 and abs((1/2)*theta) <= 1024.0:
                 continue
             if not (isfinite(phi) and isfinite(theta) and isfinite(psi)):
                 nonfinite += 1
@@ -1348,11 +1410,11 @@ def slerp_formula(q0, q1, fraction, omega, out):
             z1 = q1_block[4*i + 3]
             t = fraction_block[i]
             Omega = omega_block[i]
-            if not (isfinite(w0 + x0 + y0 + z0 + w1 + x1 + y1 + z1 + t + Omega)):
+            if not (isfinite(w0 + x0 + y0 + z0 + w1 + x1 + y1 + z1 + t + Omega) and abs(Omega) <= 1024.0 and abs(Omega*t) <= 1024.0 and abs(Omega*(t - 1)) <= 1024.0):
                 rare += 1
-            tmp0 = 1/sin(Omega)
-            tmp1 = sin(Omega*t)
-            tmp2 = sin(Omega*(t - 1))
+            tmp0 = 1/sin_fast(Omega)
+            tmp1 = sin_fast(Omega*t)
+            tmp2 = sin_fast(Omega*(t - 1))
             out_block[4*i + 0] = -tmp0*(-tmp1*w1 + tmp2*w0)
             out_block[4*i + 1] = -tmp0*(-tmp1*x1 + tmp2*x0)
             out_block[4*i + 2] = -tmp0*(-tmp1*y1 + tmp2*y0)
@@ -1371,7 +1433,7 @@ def slerp_formula(q0, q1, fraction, omega, out):
             z1 = q1[4*i + 3]
             t = fraction[i]
             Omega = omega[i]
-            if isfinite(w0 + x0 + y0 + z0 + w1 + x1 + y1 + z1 + t + Omega):
+            if isfinite(w0 + x0 + y0 + z0 + w1 + x1 + y1 + z1 + t + Omega) and abs(Omega) <= 1024.0 and abs(Omega*t) <= 1024.0 and abs(Omega*(t - 1)) <= 1024.0:
                 continue
             if not (isfinite(w0) and isfinite(x0) and isfinite(y0) and isfinite(z0) and isfinite(w1) and isfinite(x1) and isfinite(y1) and isfinite(z1) and isfinite(t) and isfinite(Omega)):
                 nonfinite += 1

@@ -4,8 +4,12 @@
 ``parallel=False`` (``prange`` is then a plain ``range``: the serial kernel, whose call
 overhead is lower) and ``parallel=True``. ``multiply(p, q, out)`` takes flat C-contiguous
 arrays (``(n, 4)`` raveled to ``(4n,)``, scalars as ``(n,)``) and fills ``out`` row by
-row, so each element is read once and written once. Indexing with a literal stride (``p[4*i + 1]``) rather than
-``p[i, 1]`` lets LLVM vectorise the loop. The file holds plain Python;
+row, so each element is read once and written once. Indexing with a literal stride
+(``p[4*i + 1]``) rather than ``p[i, 1]``, from 0 within a block of rows, lets LLVM
+vectorise the loop (see :func:`emit_function`); so does printing ``sin``/``cos`` in it as
+the straight-line ``sin_fast``/``cos_fast`` of :mod:`quatlearn.codegen.sincos` (within an
+ulp of the exact value, as ``math.sin`` is, though not always the same double), whose
+domain the range test adds. The file holds plain Python;
 ``quatlearn._backend`` compiles it with ``numba.njit`` on first use (``cache=True``), and
 tests may run it uncompiled.
 
@@ -21,9 +25,11 @@ an exception.
 
 from __future__ import annotations
 
+import sympy as sp
 from sympy.printing.pycode import PythonCodePrinter
 
 from .. import tolerances
+from . import sincos
 from ._arrays import array_body, docstring, import_lines, output_exponent, rows, signature, squares
 from ._header import header
 from ._kernel import Kernel, kernels
@@ -41,17 +47,49 @@ class LoopPrinter(SquaresAsProducts, PythonCodePrinter):
         super().__init__({"fully_qualified_modules": False, "strict": True})
 
 
+class FastTrigPrinter(LoopPrinter):
+    """The ordinary loop's printer: ``sin``/``cos`` as the vectorisable ``sin_fast``/``cos_fast``
+    of :mod:`quatlearn.codegen.sincos` (defined in the generated file itself)."""
+
+    def _print_sin(self, expr):
+        return f"{sincos.SIN}({self._print(expr.args[0])})"
+
+    def _print_cos(self, expr):
+        return f"{sincos.COS}({self._print(expr.args[0])})"
+
+
+def trig_arguments(kernel: Kernel) -> list[sp.Expr]:
+    """The arguments of every ``sin``/``cos`` the kernel evaluates, in terms of its inputs."""
+    full: dict[sp.Symbol, sp.Expr] = {}
+    found: list[sp.Expr] = []
+
+    def collect(expr) -> None:
+        for call in sorted(sp.sympify(expr).atoms(sp.sin, sp.cos), key=sp.default_sort_key):
+            argument = call.args[0].xreplace(full)
+            if argument not in found:
+                found.append(argument)
+
+    for temporary, expr in kernel.temporaries:
+        collect(expr)
+        full[temporary] = sp.sympify(expr).xreplace(full)
+    for expr in kernel.outputs:
+        collect(expr)
+    return found
+
+
 def _all_finite(symbols) -> str:
     return " and ".join(f"isfinite({s.name})" for s in symbols)
 
 
-def _in_range(kernel: Kernel) -> str:
-    """True for an ordinary row: every scaled argument in range, every other component finite."""
+def _in_range(kernel: Kernel, printer: LoopPrinter) -> str:
+    """True for an ordinary row: every scaled argument in range, every other component
+    finite, and every argument of sin/cos within the fast functions' domain."""
     low, high = repr(tolerances.SCALE_BELOW), repr(tolerances.SCALE_ABOVE)
     tests = [f"{s.squares} >= {low} and {s.squares} <= {high}" for s in kernel.scaled]
     unchecked = kernel.finite_symbols()
     if unchecked:  # a cheap sum; overflow there is a false alarm the rare loop clears
         tests.append(f"isfinite({' + '.join(s.name for s in unchecked)})")
+    tests += [f"abs({printer.doprint(a)}) <= {sincos.BOUND!r}" for a in trig_arguments(kernel)]
     return " and ".join(tests)
 
 
@@ -104,7 +142,7 @@ def _views(kernel: Kernel) -> list[str]:
             for name, size in sized]
 
 
-def emit_function(kernel: Kernel, printer: LoopPrinter) -> str:
+def emit_function(kernel: Kernel, printer: LoopPrinter, fast: FastTrigPrinter) -> str:
     """Two loops: the ordinary one (plain formulas, counting rows that fail the range
     test; no calls, so LLVM may vectorise it) and, only when some row failed, a serial
     loop that redoes exactly those rows with the rare-path prologue.
@@ -113,11 +151,13 @@ def emit_function(kernel: Kernel, printer: LoopPrinter) -> str:
     block, over views of its rows from index 0: a ``prange`` index is not known to be
     non-negative, so indexing with it keeps Python's wrap-around test for negative indices
     on every load and store, which stops LLVM from vectorising; an index counting from 0
-    has no such test."""
+    has no such test. The ordinary loop prints sin/cos with ``fast``, the rare loop
+    (which also takes every row whose sin/cos arguments leave the fast domain) with
+    ``printer``: ``math.sin``/``math.cos``."""
     loaded = kernel.used_symbols() | set(kernel.finite_symbols())
-    test = _in_range(kernel)
+    test = _in_range(kernel, printer)
     squares_lines = [f"{s.squares} = {squares(s.symbols)}" for s in kernel.scaled]
-    ordinary = array_body(kernel, printer, "i", loaded,
+    ordinary = array_body(kernel, fast, "i", loaded,
                           squares_lines + [f"if not ({test}):", "    rare += 1"], lambda t: [],
                           suffix=BLOCK_SUFFIX)
     redo = array_body(kernel, printer, "i", loaded,
@@ -143,14 +183,19 @@ def emit_function(kernel: Kernel, printer: LoopPrinter) -> str:
 
 
 def emit() -> dict[str, str]:
-    printer = LoopPrinter()
-    functions = [emit_function(k, printer) for k in kernels("numba")]
+    printer, fast = LoopPrinter(), FastTrigPrinter()
+    chosen = kernels("numba")
+    functions = [emit_function(k, printer, fast) for k in chosen]
     printer.module_imports.setdefault("math", set()).update(PROLOGUE_IMPORTS)
+    for module, names in fast.module_imports.items():
+        printer.module_imports.setdefault(module, set()).update(names)
+    trig = any(trig_arguments(k) for k in chosen)
     text = (
         header("numba")
         + '"""Fused loop kernels (rows of w, x, y, z); compiled by quatlearn._backend."""\n\n'
-        + "\n".join(import_lines(printer) + ["", "from numba import prange"])
+        + "\n".join(import_lines(printer) + ["", f"from numba import {'njit, ' if trig else ''}prange"])
         + "\n\n\n"
+        + (sincos.source() + "\n\n" if trig else "")
         + "\n\n".join(functions)
     )
     return {FILENAME: text}
