@@ -23,8 +23,11 @@ Hooks: :mod:`quatlearn._batched` hands any call with a Dask argument here from i
 general path (the NumPy short path never looks); functions made of several steps are
 wrapped whole with :func:`chunked` — one line each::
 
-    @chunked(1, 0)          # q: one component axis, dt: none
-    def exp(q, dt, out=None): ...
+    @chunked(1, 1, 0)       # q1, q2: one component axis each; dt: numbers
+    def angular_velocity(q1, q2, dt, frame="body", out=None): ...
+
+(other arguments, such as ``frame``, reach every chunk unchanged). The wrapped function
+must accept zero rows: it is called once on them to learn the result's shapes and dtypes.
 """
 
 from __future__ import annotations
