@@ -317,7 +317,7 @@ static inline void ql__to_rpy_regular(const double q[4], double out[3])
     const double tmp4 = w - y;
     const double tmp5 = atan2(tmp3, tmp4);
     out[0] = tmp2 + tmp5;
-    out[1] = atan2(2*(w*y - x*z), sqrt(tmp0*tmp0 + tmp1*tmp1)*sqrt(tmp3*tmp3 + tmp4*tmp4));
+    out[1] = atan2(2*(w*y - x*z), hypot(tmp0, tmp1)*hypot(tmp3, tmp4));
     out[2] = -tmp2 + tmp5;
 }
 
@@ -523,7 +523,7 @@ static inline double ql__rotation_angle(const double q[4])
             squares_q = w*w + x*x + y*y + z*z;
         }
     }
-    return 2*atan2(sqrt(x*x + y*y + z*z), w);
+    return 2*atan2(hypot(hypot(x, y), z), w);
 }
 
 /* v/‖v‖ (v ≠ 0). (q: (w, x, y, z); derivation 'axis-angle-from-quaternion') */

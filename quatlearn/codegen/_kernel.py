@@ -12,6 +12,13 @@ same squares); outside (rare) the argument is scaled by an exact power of two, t
 recomputed, and the output scaled by that power to the degree. The same test is where a
 target that reports bad input (Python, Numba) notices inf and NaN; the components it does
 not cover are :attr:`Kernel.finite_symbols`, tested for being finite on their own.
+
+The range test bounds the sum of squares of the whole argument, not of a part of it: the
+norm of a sub-vector (``‖v‖`` of the rotation angle ``2 atan2(‖v‖, w)``) may underflow
+or overflow with the argument in range (``w = 1, v = 1e-200``). So in a kernel with a
+range prologue every other ``√(a² + b² + …)`` (or its reciprocal) is printed as nested
+``hypot(hypot(a, b), …)``, which every target computes without intermediate under- or
+overflow, to within an ulp of the rounded square root.
 """
 
 from __future__ import annotations
@@ -20,6 +27,7 @@ from dataclasses import dataclass
 from functools import lru_cache
 
 import sympy as sp
+from sympy.codegen.cfunctions import hypot
 
 from .homogeneity import prove
 from .specs import Argument, FunctionSpec, specs
@@ -126,6 +134,25 @@ def scaled_arguments(spec: FunctionSpec, outputs: list[sp.Expr], used: set[sp.Sy
     return tuple(scaled)
 
 
+def _is_sum_of_squares(expr: sp.Expr) -> bool:
+    return isinstance(expr, sp.Add) and all(t.is_Pow and t.exp == 2 for t in expr.args)
+
+
+def robust_norms(expr: sp.Expr) -> sp.Expr:
+    """``expr`` with every ``(a² + b² + …)^(±½)`` as ``hypot(hypot(a, b), …)^(±1)``."""
+
+    def nested(node: sp.Pow) -> sp.Expr:
+        bases = [t.base for t in sp.Add.make_args(node.base)]
+        norm = bases[0]
+        for base in bases[1:]:
+            norm = hypot(norm, base)
+        return norm if node.exp > 0 else 1 / norm
+
+    return expr.replace(
+        lambda n: n.is_Pow and n.exp in (sp.S.Half, -sp.S.Half) and _is_sum_of_squares(n.base),
+        nested)
+
+
 @lru_cache(maxsize=None)
 def kernel(name: str) -> Kernel:
     """CSE of the named spec's output expressions, with its proved range prologue (cached)."""
@@ -136,8 +163,13 @@ def kernel(name: str) -> Kernel:
     scaled = scaled_arguments(spec, outputs, plain.used_symbols())
     # where a formula sums the same squares as the range test, it reads the test's variable
     reuse = {sp.Add(*[c**2 for c in s.symbols]): s.squares_symbol for s in scaled if len(s.symbols) > 1}
-    temporaries = tuple((t, e.xreplace(reuse)) for t, e in plain.temporaries)
-    return Kernel(spec, temporaries, tuple(e.xreplace(reuse) for e in plain.outputs), scaled)
+
+    def rewrite(e: sp.Expr) -> sp.Expr:  # the remaining norms are of parts: see the module doc
+        e = e.xreplace(reuse)
+        return robust_norms(e) if scaled else e
+
+    temporaries = tuple((t, rewrite(e)) for t, e in plain.temporaries)
+    return Kernel(spec, temporaries, tuple(rewrite(e) for e in plain.outputs), scaled)
 
 
 def kernels(target: str | None = None) -> list[Kernel]:
