@@ -1,11 +1,14 @@
-"""One CSE pass per generated function, shared by every target.
+"""quatlearn's own generated functions compiled for the built-in emitters, shared by every target.
 
-A :class:`Kernel` is what every emitter prints: the argument symbols, the common
-subexpressions as ``(temporary, expression)`` assignments, and the output components.
-Because all targets print the same kernel, they evaluate the same arithmetic.
+A :class:`Kernel` is what every emitter of ``quatlearn/_generated/`` prints: a built-in
+:class:`~quatlearn.codegen.api.Function` (``specs.py``) compiled by the same CSE step as a
+user's (``_program.program`` over its value block), i.e. the common subexpressions as
+``(temporary, expression)`` assignments and the output components. Because all targets
+print the same kernel, they evaluate the same arithmetic.
 
 It also says what each target prints around the formulas, the *range prologue*: for
-every argument the spec declares homogeneous (:class:`Scaled`, degree proved here), the
+every argument the function declares homogeneous (:class:`Scaled`, degree proved when the
+function was made), the
 sum of squares of the components the formula reads is tested against
 ``tolerances.SCALE_BELOW``/``SCALE_ABOVE`` (and reused by the formulas where they sum the
 same squares); outside (rare) the argument is scaled by an exact power of two, the sum
@@ -29,15 +32,17 @@ from functools import lru_cache
 import sympy as sp
 from sympy.codegen.cfunctions import hypot
 
-from .homogeneity import prove
-from .specs import Argument, FunctionSpec, specs
+from ._program import count_operations, program
+from .api import Function, Input
+from .jacobians import blocks
+from .specs import specs
 
 
 @dataclass(frozen=True)
 class Scaled:
     """An argument evaluated at an exact power-of-two scale when out of range."""
 
-    argument: Argument
+    argument: Input
     #: ``f(s·a) = s^degree f(a)``
     degree: int
     #: the components the formula reads: the range test's sum of squares
@@ -64,7 +69,8 @@ class Scaled:
 
 @dataclass(frozen=True)
 class Kernel:
-    spec: FunctionSpec
+    #: the built-in function (``specs.py``)
+    spec: Function
     temporaries: tuple[tuple[sp.Symbol, sp.Expr], ...]
     outputs: tuple[sp.Expr, ...]
     scaled: tuple[Scaled, ...] = ()
@@ -117,21 +123,12 @@ class Kernel:
         return free | {symbol for s in self.scaled for symbol in s.symbols}
 
 
-def _temporaries():
-    return sp.numbered_symbols("tmp", real=True)
-
-
-def scaled_arguments(spec: FunctionSpec, outputs: list[sp.Expr], used: set[sp.Symbol]) -> tuple[Scaled, ...]:
-    """The spec's declared degrees, each proved, as range prologues."""
-    arguments = {a.name: a for a in spec.arguments}
-    scaled = []
-    for name, degree in spec.degrees:
-        argument = arguments[name]
-        prove(spec.name, outputs, argument.symbols, name, degree)
-        scaled.append(Scaled(argument, degree, tuple(s for s in argument.symbols if s in used)))
-    if sum(1 for s in scaled if s.degree) > 1:
-        raise ValueError(f"codegen: {spec.name} may scale its output by one argument only")
-    return tuple(scaled)
+def scaled_arguments(function: Function, used: set[sp.Symbol]) -> tuple[Scaled, ...]:
+    """The function's declared (and proved) degrees as range prologues over the components
+    its formulas read."""
+    return tuple(Scaled(function.argument(name), degree,
+                        tuple(s for s in function.argument(name).symbols if s in used))
+                 for name, degree in function.degrees)
 
 
 def _is_sum_of_squares(expr: sp.Expr) -> bool:
@@ -155,12 +152,11 @@ def robust_norms(expr: sp.Expr) -> sp.Expr:
 
 @lru_cache(maxsize=None)
 def kernel(name: str) -> Kernel:
-    """CSE of the named spec's output expressions, with its proved range prologue (cached)."""
-    spec = next(s for s in specs() if s.name == name)
-    outputs = [sp.sympify(e) for e in spec.expressions()]
-    replacements, reduced = sp.cse(outputs, symbols=_temporaries(), optimizations="basic")
-    plain = Kernel(spec, tuple(replacements), tuple(reduced))
-    scaled = scaled_arguments(spec, outputs, plain.used_symbols())
+    """The named built-in function's CSE (``_program``), with its range prologue (cached)."""
+    function = next(f for f in specs() if f.name == name)
+    value = program(blocks(function, with_jacobians=False))
+    plain = Kernel(function, value.temporaries, value.outputs[0][1])
+    scaled = scaled_arguments(function, plain.used_symbols())
     # where a formula sums the same squares as the range test, it reads the test's variable
     reuse = {sp.Add(*[c**2 for c in s.symbols]): s.squares_symbol for s in scaled if len(s.symbols) > 1}
 
@@ -169,44 +165,12 @@ def kernel(name: str) -> Kernel:
         return robust_norms(e) if scaled else e
 
     temporaries = tuple((t, rewrite(e)) for t, e in plain.temporaries)
-    return Kernel(spec, temporaries, tuple(rewrite(e) for e in plain.outputs), scaled)
+    return Kernel(function, temporaries, tuple(rewrite(e) for e in plain.outputs), scaled)
 
 
 def kernels(target: str | None = None) -> list[Kernel]:
     """The kernels ``target`` emits (all by default), in the order of ``specs()``."""
     return [kernel(s.name) for s in specs() if target is None or target in s.targets]
-
-
-@dataclass(frozen=True)
-class OperationCount:
-    multiplications: int
-    additions: int
-    calls: int
-
-    def __add__(self, other: OperationCount) -> OperationCount:
-        return OperationCount(
-            self.multiplications + other.multiplications,
-            self.additions + other.additions,
-            self.calls + other.calls,
-        )
-
-
-_MULTIPLICATIVE = {"MUL", "DIV", "POW", "NEG"}
-_ADDITIVE = {"ADD", "SUB"}
-
-
-def count_operations(exprs) -> OperationCount:
-    """Multiplications (with divisions, powers, negations), additions (with subtractions), calls."""
-    counts: dict[str, int] = {}
-    for term in sp.Add.make_args(sp.count_ops(list(exprs), visual=True)):
-        coefficient, operation = term.as_coeff_Mul()
-        if isinstance(operation, sp.Symbol):
-            counts[operation.name] = int(coefficient)
-    return OperationCount(
-        sum(v for k, v in counts.items() if k in _MULTIPLICATIVE),
-        sum(v for k, v in counts.items() if k in _ADDITIVE),
-        sum(v for k, v in counts.items() if k not in _MULTIPLICATIVE | _ADDITIVE),
-    )
 
 
 def operation_report(k: Kernel) -> tuple[OperationCount, OperationCount]:

@@ -4,7 +4,8 @@ once; every target prints the same :class:`Program`.
 A user :class:`~quatlearn.codegen.api.Function` becomes a :class:`Compiled`: its blocks
 (value, Jacobians), the singularity analysis, and up to four programs — the value alone and
 value + Jacobians, each exact and (when there is a removable singularity) as the Taylor
-branch.
+branch. quatlearn's own functions go through the same :func:`program` (their value block;
+``_kernel.py`` adds the range prologue their emitters print).
 """
 
 from __future__ import annotations
@@ -13,11 +14,42 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from ._kernel import OperationCount, count_operations
 from .jacobians import Block, blocks
 from .singularities import Branch, Precondition, analyse
 
-__all__ = ["Compiled", "Program", "compile_function", "program"]
+__all__ = ["Compiled", "OperationCount", "Program", "compile_function", "count_operations", "program"]
+
+
+@dataclass(frozen=True)
+class OperationCount:
+    multiplications: int
+    additions: int
+    calls: int
+
+    def __add__(self, other: OperationCount) -> OperationCount:
+        return OperationCount(
+            self.multiplications + other.multiplications,
+            self.additions + other.additions,
+            self.calls + other.calls,
+        )
+
+
+_MULTIPLICATIVE = {"MUL", "DIV", "POW", "NEG"}
+_ADDITIVE = {"ADD", "SUB"}
+
+
+def count_operations(exprs) -> OperationCount:
+    """Multiplications (with divisions, powers, negations), additions (with subtractions), calls."""
+    counts: dict[str, int] = {}
+    for term in sp.Add.make_args(sp.count_ops(list(exprs), visual=True)):
+        coefficient, operation = term.as_coeff_Mul()
+        if isinstance(operation, sp.Symbol):
+            counts[operation.name] = int(coefficient)
+    return OperationCount(
+        sum(v for k, v in counts.items() if k in _MULTIPLICATIVE),
+        sum(v for k, v in counts.items() if k in _ADDITIVE),
+        sum(v for k, v in counts.items() if k not in _MULTIPLICATIVE | _ADDITIVE),
+    )
 
 
 @dataclass(frozen=True)

@@ -26,7 +26,33 @@ def validate(function) -> None:
             raise function.error(f"jacobians: {name!r} is not an argument (arguments: {', '.join(names)})")
     if len(set(function.jacobians)) != len(function.jacobians):
         raise function.error("jacobians: each argument may be named once")
+    _check_degrees(function)
     _check_real(function)
+
+
+def _check_degrees(function) -> None:
+    """Each ``(argument, k)`` names an argument once with an integer ``k``, at most one ``k`` is
+    non-zero (the output is scaled by one argument), and the homogeneity is proved."""
+    from .homogeneity import prove
+
+    names = [a.name for a in function.arguments]
+    declared = []
+    for entry in function.degrees:
+        if not (isinstance(entry, tuple) and len(entry) == 2 and entry[0] in names
+                and isinstance(entry[1], int) and not isinstance(entry[1], bool)):
+            raise function.error(f"degrees: each entry must be (argument name, integer); got {entry!r} "
+                                 f"(arguments: {', '.join(names)})")
+        if entry[0] in declared:
+            raise function.error(f"degrees: {entry[0]!r} is declared twice")
+        declared.append(entry[0])
+    if sum(1 for _, k in function.degrees if k) > 1:
+        raise function.error("degrees: at most one argument may have a non-zero degree "
+                             "(the output is scaled by one argument)")
+    for name, degree in function.degrees:
+        try:
+            prove(function.expressions(), function.argument(name).symbols, name, degree)
+        except ValueError as error:
+            raise function.error(str(error)) from None
 
 
 def check_arguments(function) -> None:

@@ -12,6 +12,11 @@ arguments' symbols, a docstring, optionally the arguments to differentiate by
 (``jacobians``) and a :class:`~quatlearn.domains.Domain` its tests sample. The argument
 kinds (:func:`Quaternion`, :func:`Vector`, :func:`Matrix3`, :func:`Scalar`) make the symbols
 and declare their part of the domain (a quaternion is unit unless ``unit=False``).
+
+quatlearn's own generated functions (``quatlearn/_generated/``, the table in
+``quatlearn/codegen/specs.py``) are declared with the same types and checked by the same
+validation; they add what only that layer prints: homogeneity ``degrees`` (its range
+prologue) and each argument's ``noun`` and ``layout`` (its error messages).
 :func:`write_package` writes, per function, a Python module (one value, ``math``), a NumPy
 module (batched, broadcasting), a Numba module (fused loops, serial and parallel, ``out=``),
 a C99 header, a pytest file that checks every target against the expression, and a
@@ -44,18 +49,34 @@ class SpecError(ValueError):
     """A function that cannot be generated; the message names the function and the problem."""
 
 
+#: kind -> (noun, layout): how quatlearn's numeric layers describe an argument in errors
+_DESCRIPTIONS = {
+    "quaternion": ("a quaternion (w, x, y, z)", "(..., 4), (w, x, y, z) order"),
+    "vector": ("a vector (x, y, z)", "(..., 3), (x, y, z)"),
+    "matrix3": ("a 3×3 matrix (three rows of three numbers)", "(..., 3, 3), 3×3 matrices"),
+    "scalar": ("a real number", "(...), numbers"),
+}
+
+
 @dataclass(frozen=True, eq=False)
 class Input:
     """One argument: its name in every signature, the symbols it binds (in component order),
-    its kind (``quaternion``, ``vector``, ``matrix3``, ``scalar``) and its part of the domain.
-    The fields ``name``, ``symbols``, ``doc``, ``scalar`` and ``size`` are those of the
-    built-in table's ``Argument``."""
+    its kind (``quaternion``, ``vector``, ``matrix3``, ``scalar``), how docstrings describe it
+    (``doc``), its part of the domain, and how the numeric layers' error messages describe it
+    (``noun``: what it holds, ``layout``: its array shape)."""
 
     name: str
     symbols: tuple[sp.Symbol, ...]
     kind: str
     doc: str
     domain: Domain = field(default_factory=Domain)
+    noun: str = ""
+    layout: str = ""
+
+    def __post_init__(self):
+        noun, layout = _DESCRIPTIONS.get(self.kind, ("", ""))
+        object.__setattr__(self, "noun", self.noun or noun)
+        object.__setattr__(self, "layout", self.layout or layout)
 
     @property
     def scalar(self) -> bool:
@@ -65,6 +86,13 @@ class Input:
     def size(self) -> int:
         """0 for a scalar, else the number of components on the last axis."""
         return 0 if self.scalar else len(self.symbols)
+
+    @property
+    def trailing(self) -> tuple[int, ...]:
+        """Its trailing array shape: ``()``, ``(k,)``, or ``(3, 3)`` for a matrix."""
+        if self.scalar:
+            return ()
+        return (3, 3) if self.kind == "matrix3" else (self.size,)
 
     @property
     def width(self) -> int:
@@ -95,46 +123,55 @@ def _symbols(name: str, given, names: list[str], count: int) -> tuple[sp.Symbol,
     return given
 
 
-def Quaternion(name: str, symbols=None, unit: bool = True) -> Input:
+# Every kind takes, keyword-only, ``doc`` (how docstrings describe the argument; a default
+# from the kind and domain), ``noun`` and ``layout`` (how quatlearn's numeric layers name it in
+# error messages: ``"an axis (x, y, z)"``, ``"(..., 3), (x, y, z)"``; defaults from the kind).
+
+
+def Quaternion(name: str, symbols=None, unit: bool = True, *, doc: str | None = None, noun: str = "",
+               layout: str = "") -> Input:
     """A quaternion (w, x, y, z): symbols ``<name>_w`` … unless given; sampled on the unit
     sphere when ``unit`` (the default), else as any non-zero quaternion."""
     s = _symbols(name, symbols, [f"{name}_{c}" for c in "wxyz"], 4)
     names = (tuple(x.name for x in s),)
     domain = Domain(unit=names) if unit else Domain(nonzero=names)
-    return Input(name, s, "quaternion", "unit quaternion (w, x, y, z)" if unit else "quaternion (w, x, y, z), ≠ 0",
-                 domain)
+    default = "unit quaternion (w, x, y, z)" if unit else "quaternion (w, x, y, z), ≠ 0"
+    return Input(name, s, "quaternion", doc or default, domain, noun, layout)
 
 
-def Vector(name: str, symbols=None, nonzero: bool = False) -> Input:
+def Vector(name: str, symbols=None, nonzero: bool = False, *, doc: str | None = None, noun: str = "",
+           layout: str = "") -> Input:
     """A 3-vector (x, y, z): symbols ``<name>_x`` …; ``nonzero`` keeps samples off the origin."""
     s = _symbols(name, symbols, [f"{name}_{c}" for c in "xyz"], 3)
     domain = Domain(nonzero=(tuple(x.name for x in s),)) if nonzero else Domain()
-    return Input(name, s, "vector", "vector (x, y, z)" + (", ≠ 0" if nonzero else ""), domain)
+    default = "vector (x, y, z)" + (", ≠ 0" if nonzero else "")
+    return Input(name, s, "vector", doc or default, domain, noun, layout)
 
 
-def Matrix3(name: str, symbols=None) -> Input:
+def Matrix3(name: str, symbols=None, *, doc: str | None = None, noun: str = "", layout: str = "") -> Input:
     """A 3×3 matrix, flat row-major (m00, m01, …, m22): symbols ``<name>_00`` …"""
     s = _symbols(name, symbols, [f"{name}_{r}{c}" for r in range(3) for c in range(3)], 9)
-    return Input(name, s, "matrix3", "3×3 matrix, row-major (m00, m01, …, m22)")
+    return Input(name, s, "matrix3", doc or "3×3 matrix, row-major (m00, m01, …, m22)", Domain(), noun, layout)
 
 
 def Scalar(name: str, symbol=None, interval: tuple[float, float] | None = None,
-           angle: bool = False, positive: bool = False) -> Input:
+           angle: bool = False, positive: bool = False, *, doc: str | None = None, noun: str = "",
+           layout: str = "") -> Input:
     """A number: symbol ``<name>`` unless given; sampled in ``interval``, as an angle in
     (-3.1, 3.1), in (0.1, 3) when ``positive``, else in [-2, 2]."""
     (s,) = _symbols(name, None if symbol is None else (symbol,), [name], 1)
     if sum([interval is not None, angle, positive]) > 1:
         raise SpecError(f"argument {name!r}: give at most one of interval, angle, positive")
     if interval is not None:
-        domain, doc = Domain(intervals=((s.name, float(interval[0]), float(interval[1])),)), (
+        domain, default = Domain(intervals=((s.name, float(interval[0]), float(interval[1])),)), (
             f"number in ({interval[0]:g}, {interval[1]:g})")
     elif angle:
-        domain, doc = Domain(angles=(s.name,)), "angle, radians"
+        domain, default = Domain(angles=(s.name,)), "angle, radians"
     elif positive:
-        domain, doc = Domain(positive=(s.name,)), "number > 0"
+        domain, default = Domain(positive=(s.name,)), "number > 0"
     else:
-        domain, doc = Domain(), "number"
-    return Input(name, (s,), "scalar", doc, domain)
+        domain, default = Domain(), "number"
+    return Input(name, (s,), "scalar", doc or default, domain, noun, layout)
 
 
 # -- identifiers every target accepts -----------------------------------------------------------
@@ -176,15 +213,23 @@ class Function:
     is nine entries row-major) in the arguments' symbols. ``domain`` adds to what the
     arguments declare. ``derivation`` and ``result`` name the derivation result the
     expression is built from (as the built-in table's rows do), for the provenance header.
+
+    ``degrees``: ``(argument name, k)`` pairs declaring ``f(s·a) = s^k f(a)`` for every
+    ``s > 0`` (``norm``: 1, ``normalize``: 0); each is proved when the function is made
+    (``homogeneity.py``), at most one may be non-zero. quatlearn's own generated functions
+    use them to evaluate far from 1 without overflow (exact power-of-two scaling);
+    :func:`write_package` prints plain formulas and refuses functions that declare them.
     """
 
     def __init__(self, name: str, arguments, expression, doc: str, jacobians=(), domain: Domain | None = None,
-                 targets=ALL_TARGETS, derivation: str | None = None, result: str | None = None):
+                 targets=ALL_TARGETS, derivation: str | None = None, result: str | None = None,
+                 degrees=()):
         self.name = name
         self.arguments = tuple(arguments)
         self.doc = " ".join(str(doc).split())
         self.jacobians = tuple(jacobians)
         self.targets = tuple(targets)
+        self.degrees = tuple(degrees)
         self.derivation, self.result = derivation, result
         if not isinstance(expression, (sp.Basic, sp.MatrixBase)):
             try:

@@ -30,12 +30,11 @@ def is_homogeneous(expression: sp.Expr, symbols: tuple[sp.Symbol, ...], degree: 
     return not sp.powsimp(scaled / _SCALE**degree).has(_SCALE)
 
 
-def prove(name: str, expressions: list[sp.Expr], symbols: tuple[sp.Symbol, ...], argument: str,
-          degree: int) -> None:
-    """Raise ValueError unless every output of ``name`` has ``degree`` in ``argument``."""
+def prove(expressions: list[sp.Expr], symbols: tuple[sp.Symbol, ...], argument: str, degree: int) -> None:
+    """Raise ValueError unless every output has ``degree`` in ``argument`` (its ``symbols``)."""
     for position, expression in enumerate(expressions):
         if not is_homogeneous(expression, symbols, degree):
             raise ValueError(
-                f"codegen: {name} is declared homogeneous of degree {degree} in {argument}, "
+                f"declared homogeneous of degree {degree} in {argument}, "
                 f"but output {position} ({expression}) could not be shown to be"
             )

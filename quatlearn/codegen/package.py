@@ -549,6 +549,10 @@ def build_package(functions, targets, jacobians: bool, report: bool, module: str
     if unknown or not targets:
         raise SpecError(f"targets must be some of {', '.join(ALL_TARGETS)}; got {tuple(targets)!r}")
     _check_names(functions)
+    for function in functions:
+        if function.degrees:
+            raise function.error("degrees are printed by quatlearn's own generated code only (its "
+                                 "range prologue); write_package prints plain formulas, leave them out")
     compiled = [compile_function(f, jacobians) for f in functions]
 
     def chosen(target):

@@ -2,23 +2,24 @@
 
 ``ARGUMENTS`` says, for every argument name any generated function uses, how many
 components it has (0: a number), its trailing array shape, and how the scalar and the
-batched API describe it in error messages; ``SIGNATURES`` gives each batched function's
-arguments and output shape. Both come from :mod:`.specs`, so a new argument kind needs
-no hand-kept table elsewhere.
+batched API describe it in error messages (the arguments' ``noun`` and ``layout``);
+``SIGNATURES`` gives each batched function's arguments and output shape. Both come from
+the functions of :mod:`.specs`, so a new argument needs no hand-kept table elsewhere.
 """
 
 from __future__ import annotations
 
 from ._header import header
 from ._kernel import kernels
-from .specs import Argument, specs
+from .api import Input
+from .specs import specs
 
 
-def arguments() -> dict[str, Argument]:
+def arguments() -> dict[str, Input]:
     """Every argument name, once; a name must mean the same shape everywhere."""
-    table: dict[str, Argument] = {}
-    for spec in specs():
-        for argument in spec.arguments:
+    table: dict[str, Input] = {}
+    for function in specs():
+        for argument in function.arguments:
             known = table.setdefault(argument.name, argument)
             if (known.size, known.noun, known.layout) != (argument.size, argument.noun, argument.layout):
                 raise ValueError(f"codegen: argument {argument.name!r} has two meanings "

@@ -2,16 +2,14 @@
 
 from __future__ import annotations
 
-import dataclasses
-
 import numpy as np
 import pytest
 import sympy as sp
 
 from quatlearn import tolerances
 from quatlearn._generated import signatures
-from quatlearn.codegen import c99, homogeneity
-from quatlearn.codegen._kernel import kernel, kernels, scaled_arguments
+from quatlearn.codegen import Function, Matrix3, Quaternion, SpecError, c99, homogeneity, write_package
+from quatlearn.codegen._kernel import kernel, kernels
 from quatlearn.codegen.signatures import arguments
 from quatlearn.codegen.specs import specs
 
@@ -31,20 +29,52 @@ def test_homogeneity_is_shown_exactly_when_it_holds(expression, degree, expected
     assert homogeneity.is_homogeneous(expression, (w, x, y, z), degree) is expected
 
 
+def _redeclared(function, degrees):
+    """The built-in ``function`` declared again through the public API with other degrees."""
+    return Function.from_derivation(function.name, function.derivation, function.result, function.arguments,
+                                    function.doc, degrees=degrees, targets=function.targets)
+
+
 def test_every_declared_degree_is_proved_and_a_wrong_one_is_refused():
     declared = [s for s in specs() if s.degrees]
     assert {s.name for s in declared} >= {"norm", "inverse", "normalize", "rotate", "to_matrix",
                                           "from_axis_angle", "to_rpy_regular", "lock_terms",
                                           "rotation_angle", "rotation_axis"}
     for spec in declared:
-        assert kernel(spec.name).scaled, spec.name  # kernel() proved it
+        assert [(s.argument.name, s.degree) for s in kernel(spec.name).scaled] == list(spec.degrees)
     norm = next(s for s in specs() if s.name == "norm")
-    wrong = dataclasses.replace(norm, degrees=(("q", 0),))
-    with pytest.raises(ValueError, match=r"norm is declared homogeneous of degree 0 in q"):
-        scaled_arguments(wrong, [sp.sympify(e) for e in wrong.expressions()], set(norm.arguments[0].symbols))
+    with pytest.raises(SpecError, match=r"function 'norm': declared homogeneous of degree 0 in q"):
+        _redeclared(norm, (("q", 0),))
     angle = next(s for s in specs() if s.name == "slerp_angle")  # homogeneous in q0 and q1 jointly only
-    with pytest.raises(ValueError, match="slerp_angle"):
-        scaled_arguments(dataclasses.replace(angle, degrees=(("q0", 0),)), angle.expressions(), set())
+    with pytest.raises(SpecError, match="'slerp_angle': declared homogeneous of degree 0 in q0"):
+        _redeclared(angle, (("q0", 0),))
+    rotate = next(s for s in specs() if s.name == "rotate")
+    with pytest.raises(SpecError, match="at most one argument may have a non-zero degree"):
+        _redeclared(rotate, (("q", 1), ("v", 1)))
+    for bad in ((("p", 0),), (("q", 0.5),), (("q", True),), ("q",)):
+        with pytest.raises(SpecError, match=r"degrees: each entry must be \(argument name, integer\)"):
+            _redeclared(norm, bad)
+    with pytest.raises(SpecError, match="'q' is declared twice"):
+        _redeclared(norm, (("q", 1), ("q", 1)))
+
+
+def test_write_package_refuses_degrees_it_would_not_print(tmp_path):
+    norm = next(s for s in specs() if s.name == "norm")
+    with pytest.raises(SpecError, match="function 'norm': degrees are printed by quatlearn's own"):
+        write_package([norm], tmp_path, targets=("python",))
+    assert not any(tmp_path.iterdir())
+
+
+def test_builtin_and_user_functions_are_one_type():
+    """The built-in table is public Functions: a user may generate a built-in row (without its
+    degrees) as a package, and the argument descriptions come from the kinds."""
+    assert all(isinstance(f, Function) for f in specs())
+    q = next(s for s in specs() if s.name == "norm").arguments[0]
+    assert (q.kind, q.noun, q.layout, q.doc) == ("quaternion", "a quaternion (w, x, y, z)",
+                                                 "(..., 4), (w, x, y, z) order", "(w, x, y, z)")
+    axis = next(s for s in specs() if s.name == "from_axis_angle").arguments[0]
+    assert (axis.kind, axis.noun, axis.layout) == ("vector", "an axis (x, y, z)", "(..., 3), (x, y, z)")
+    assert Quaternion("r").noun == "a quaternion (w, x, y, z)" and Matrix3("r").layout == "(..., 3, 3), 3×3 matrices"
 
 
 def test_the_range_test_covers_what_the_formula_reads_and_nothing_is_left_unchecked():
