@@ -19,7 +19,10 @@ SCALE_BELOW, SCALE_ABOVE
     ``2^-e`` (``e``: the binary exponent of its largest ``|aᵢ|``, so the scaling is exact)
     and the result by ``2^(k·e)`` for degree ``k``. The formulas' terms have degree ≤ 3
     in the scaled arguments, so inside the range every term stays within ``2^±910`` —
-    no overflow, and no precision lost to subnormals (below ``2^-1022``).
+    no overflow, and no precision lost to subnormals (below ``2^-1022``). The norm of a
+    part of an argument (``‖v‖`` in the rotation angle ``2 atan2(‖v‖, w)``) may still be
+    tiny: where its own sum of squares is below ``SCALE_BELOW`` the kernels compute it
+    from the parts scaled by ``1/SCALE_BELOW`` (exact), see ``quatlearn/codegen/_kernel.py``.
 """
 
 ROTATION_TOLERANCE = 1e-6

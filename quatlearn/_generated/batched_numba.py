@@ -28,7 +28,7 @@
 # Generated from the derivations above - do not edit; run `quatlearn codegen`.
 """Fused loop kernels (rows of w, x, y, z); compiled by quatlearn._backend."""
 
-from math import atan2, cos, frexp, hypot, isfinite, ldexp, pi, sin, sqrt
+from math import atan2, cos, frexp, isfinite, ldexp, pi, sin, sqrt
 
 from numba import prange
 
@@ -538,7 +538,7 @@ def to_rpy_regular(q, out):
         tmp4 = w - y
         tmp5 = atan2(tmp3, tmp4)
         out[3*i + 0] = tmp2 + tmp5
-        out[3*i + 1] = atan2(2*(w*y - x*z), hypot(tmp0, tmp1)*hypot(tmp3, tmp4))
+        out[3*i + 1] = atan2(2*(w*y - x*z), ((sqrt(tmp0*tmp0 + tmp1*tmp1)) if (tmp0*tmp0 + tmp1*tmp1 >= 2.4099198651028841177e-181) else (2.4099198651028841177e-181*sqrt((4.1495155688809929585e+180*tmp0)*(4.1495155688809929585e+180*tmp0) + (4.1495155688809929585e+180*tmp1)*(4.1495155688809929585e+180*tmp1))))*((sqrt(tmp3*tmp3 + tmp4*tmp4)) if (tmp3*tmp3 + tmp4*tmp4 >= 2.4099198651028841177e-181) else (2.4099198651028841177e-181*sqrt((4.1495155688809929585e+180*tmp3)*(4.1495155688809929585e+180*tmp3) + (4.1495155688809929585e+180*tmp4)*(4.1495155688809929585e+180*tmp4)))))
         out[3*i + 2] = -tmp2 + tmp5
     nonfinite = 0
     zeros = 0
@@ -571,7 +571,7 @@ def to_rpy_regular(q, out):
             tmp4 = w - y
             tmp5 = atan2(tmp3, tmp4)
             out[3*i + 0] = tmp2 + tmp5
-            out[3*i + 1] = atan2(2*(w*y - x*z), hypot(tmp0, tmp1)*hypot(tmp3, tmp4))
+            out[3*i + 1] = atan2(2*(w*y - x*z), ((sqrt(tmp0*tmp0 + tmp1*tmp1)) if (tmp0*tmp0 + tmp1*tmp1 >= 2.4099198651028841177e-181) else (2.4099198651028841177e-181*sqrt((4.1495155688809929585e+180*tmp0)*(4.1495155688809929585e+180*tmp0) + (4.1495155688809929585e+180*tmp1)*(4.1495155688809929585e+180*tmp1))))*((sqrt(tmp3*tmp3 + tmp4*tmp4)) if (tmp3*tmp3 + tmp4*tmp4 >= 2.4099198651028841177e-181) else (2.4099198651028841177e-181*sqrt((4.1495155688809929585e+180*tmp3)*(4.1495155688809929585e+180*tmp3) + (4.1495155688809929585e+180*tmp4)*(4.1495155688809929585e+180*tmp4)))))
             out[3*i + 2] = -tmp2 + tmp5
     return nonfinite, zeros
 
@@ -1028,7 +1028,7 @@ def rotation_angle(q, out):
         squares_q = w*w + x*x + y*y + z*z
         if not (squares_q >= 2.409919865102884e-181 and squares_q <= 4.149515568880993e+180):
             rare += 1
-        out[i] = 2*atan2(hypot(hypot(x, y), z), w)
+        out[i] = 2*atan2(((sqrt(x*x + y*y + z*z)) if (x*x + y*y + z*z >= 2.4099198651028841177e-181) else (2.4099198651028841177e-181*sqrt((4.1495155688809929585e+180*x)*(4.1495155688809929585e+180*x) + (4.1495155688809929585e+180*y)*(4.1495155688809929585e+180*y) + (4.1495155688809929585e+180*z)*(4.1495155688809929585e+180*z)))), w)
     nonfinite = 0
     zeros = 0
     if rare:
@@ -1053,7 +1053,7 @@ def rotation_angle(q, out):
                 y = ldexp(y, -exponent_q)
                 z = ldexp(z, -exponent_q)
                 squares_q = w*w + x*x + y*y + z*z
-            out[i] = 2*atan2(hypot(hypot(x, y), z), w)
+            out[i] = 2*atan2(((sqrt(x*x + y*y + z*z)) if (x*x + y*y + z*z >= 2.4099198651028841177e-181) else (2.4099198651028841177e-181*sqrt((4.1495155688809929585e+180*x)*(4.1495155688809929585e+180*x) + (4.1495155688809929585e+180*y)*(4.1495155688809929585e+180*y) + (4.1495155688809929585e+180*z)*(4.1495155688809929585e+180*z)))), w)
     return nonfinite, zeros
 
 

@@ -28,7 +28,7 @@
 # Generated from the derivations above - do not edit; run `quatlearn codegen`.
 """Batched quaternion formulas (w, x, y, z on the last axis); see quatlearn.numeric."""
 
-from numpy import absolute, arctan2, cos, float64, frexp, hypot, int32, ldexp, maximum, pi, sin, sqrt, where, zeros
+from numpy import absolute, arctan2, cos, float64, frexp, greater_equal, int32, ldexp, maximum, nan, pi, select, sin, sqrt, where, zeros
 
 
 def _rescaled(squares, *components):
@@ -271,7 +271,7 @@ def to_rpy_regular(q, out):
     tmp4 = w - y
     tmp5 = arctan2(tmp3, tmp4)
     out[..., 0] = tmp2 + tmp5
-    out[..., 1] = arctan2(2*(w*y - x*z), hypot(tmp0, tmp1)*hypot(tmp3, tmp4))
+    out[..., 1] = arctan2(2*(w*y - x*z), select([greater_equal(tmp0*tmp0 + tmp1*tmp1, 2.4099198651028841177e-181),True], [sqrt(tmp0*tmp0 + tmp1*tmp1),2.4099198651028841177e-181*sqrt((4.1495155688809929585e+180*tmp0)*(4.1495155688809929585e+180*tmp0) + (4.1495155688809929585e+180*tmp1)*(4.1495155688809929585e+180*tmp1))], default=nan)*select([greater_equal(tmp3*tmp3 + tmp4*tmp4, 2.4099198651028841177e-181),True], [sqrt(tmp3*tmp3 + tmp4*tmp4),2.4099198651028841177e-181*sqrt((4.1495155688809929585e+180*tmp3)*(4.1495155688809929585e+180*tmp3) + (4.1495155688809929585e+180*tmp4)*(4.1495155688809929585e+180*tmp4))], default=nan))
     out[..., 2] = -tmp2 + tmp5
     return out
 
@@ -461,7 +461,7 @@ def rotation_angle(q, out):
     if not ((squares_q >= float64(2.409919865102884e-181)) & (squares_q <= float64(4.149515568880993e+180))).all():
         exponent_q, (w, x, y, z) = _rescaled(squares_q, w, x, y, z)
         squares_q = w*w + x*x + y*y + z*z
-    out[...] = 2*arctan2(hypot(hypot(x, y), z), w)
+    out[...] = 2*arctan2(select([greater_equal(x*x + y*y + z*z, 2.4099198651028841177e-181),True], [sqrt(x*x + y*y + z*z),2.4099198651028841177e-181*sqrt((4.1495155688809929585e+180*x)*(4.1495155688809929585e+180*x) + (4.1495155688809929585e+180*y)*(4.1495155688809929585e+180*y) + (4.1495155688809929585e+180*z)*(4.1495155688809929585e+180*z))], default=nan), w)
     return out
 
 

@@ -317,7 +317,7 @@ static inline void ql__to_rpy_regular(const double q[4], double out[3])
     const double tmp4 = w - y;
     const double tmp5 = atan2(tmp3, tmp4);
     out[0] = tmp2 + tmp5;
-    out[1] = atan2(2*(w*y - x*z), hypot(tmp0, tmp1)*hypot(tmp3, tmp4));
+    out[1] = atan2(2*(w*y - x*z), ((tmp0*tmp0 + tmp1*tmp1 >= 2.4099198651028841e-181) ? (sqrt(tmp0*tmp0 + tmp1*tmp1)) : (2.4099198651028841e-181*sqrt((4.149515568880993e+180*tmp0)*(4.149515568880993e+180*tmp0) + (4.149515568880993e+180*tmp1)*(4.149515568880993e+180*tmp1))))*((tmp3*tmp3 + tmp4*tmp4 >= 2.4099198651028841e-181) ? (sqrt(tmp3*tmp3 + tmp4*tmp4)) : (2.4099198651028841e-181*sqrt((4.149515568880993e+180*tmp3)*(4.149515568880993e+180*tmp3) + (4.149515568880993e+180*tmp4)*(4.149515568880993e+180*tmp4)))));
     out[2] = -tmp2 + tmp5;
 }
 
@@ -523,7 +523,7 @@ static inline double ql__rotation_angle(const double q[4])
             squares_q = w*w + x*x + y*y + z*z;
         }
     }
-    return 2*atan2(hypot(hypot(x, y), z), w);
+    return 2*atan2(((x*x + y*y + z*z >= 2.4099198651028841e-181) ? (sqrt(x*x + y*y + z*z)) : (2.4099198651028841e-181*sqrt((4.149515568880993e+180*x)*(4.149515568880993e+180*x) + (4.149515568880993e+180*y)*(4.149515568880993e+180*y) + (4.149515568880993e+180*z)*(4.149515568880993e+180*z)))), w);
 }
 
 /* v/‖v‖ (v ≠ 0). (q: (w, x, y, z); derivation 'axis-angle-from-quaternion') */

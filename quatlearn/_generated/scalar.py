@@ -43,7 +43,7 @@
 # Generated from the derivations above - do not edit; run `quatlearn codegen`.
 """Scalar quaternion formulas (w, x, y, z) on plain floats; see quatlearn.scalar."""
 
-from math import asin, atan2, copysign, cos, frexp, hypot, inf, isfinite, ldexp, pi, sin, sqrt
+from math import asin, atan2, copysign, cos, frexp, inf, isfinite, ldexp, pi, sin, sqrt
 
 from .._validate import scalar_error
 
@@ -293,7 +293,7 @@ def to_rpy_regular(q):
         tmp5 = atan2(tmp3, tmp4)
         return (
             tmp2 + tmp5,
-            atan2(2*(w*y - x*z), hypot(tmp0, tmp1)*hypot(tmp3, tmp4)),
+            atan2(2*(w*y - x*z), ((sqrt(tmp0*tmp0 + tmp1*tmp1)) if (tmp0*tmp0 + tmp1*tmp1 >= 2.4099198651028841177e-181) else (2.4099198651028841177e-181*sqrt((4.1495155688809929585e+180*tmp0)*(4.1495155688809929585e+180*tmp0) + (4.1495155688809929585e+180*tmp1)*(4.1495155688809929585e+180*tmp1))))*((sqrt(tmp3*tmp3 + tmp4*tmp4)) if (tmp3*tmp3 + tmp4*tmp4 >= 2.4099198651028841177e-181) else (2.4099198651028841177e-181*sqrt((4.1495155688809929585e+180*tmp3)*(4.1495155688809929585e+180*tmp3) + (4.1495155688809929585e+180*tmp4)*(4.1495155688809929585e+180*tmp4))))),
             -tmp2 + tmp5,
         )
     except (TypeError, ValueError, ZeroDivisionError, OverflowError) as error:
@@ -478,7 +478,7 @@ def rotation_angle(q):
         if not (2.409919865102884e-181 <= squares_q <= 4.149515568880993e+180):
             _, (w, x, y, z) = _rescaled(w, x, y, z)
             squares_q = w*w + x*x + y*y + z*z
-        return 2*atan2(hypot(hypot(x, y), z), w)
+        return 2*atan2(((sqrt(x*x + y*y + z*z)) if (x*x + y*y + z*z >= 2.4099198651028841177e-181) else (2.4099198651028841177e-181*sqrt((4.1495155688809929585e+180*x)*(4.1495155688809929585e+180*x) + (4.1495155688809929585e+180*y)*(4.1495155688809929585e+180*y) + (4.1495155688809929585e+180*z)*(4.1495155688809929585e+180*z)))), w)
     except (TypeError, ValueError, ZeroDivisionError, OverflowError) as error:
         raise scalar_error("rotation_angle", error, q=q) from None
 

@@ -18,10 +18,11 @@ not cover are :attr:`Kernel.finite_symbols`, tested for being finite on their ow
 
 The range test bounds the sum of squares of the whole argument, not of a part of it: the
 norm of a sub-vector (``‖v‖`` of the rotation angle ``2 atan2(‖v‖, w)``) may underflow
-or overflow with the argument in range (``w = 1, v = 1e-200``). So in a kernel with a
-range prologue every other ``√(a² + b² + …)`` (or its reciprocal) is printed as nested
-``hypot(hypot(a, b), …)``, which every target computes without intermediate under- or
-overflow, to within an ulp of the rounded square root.
+with the argument in range (``w = 1, v = 1e-200``; it cannot overflow: its squares are at
+most a small multiple of the whole's). So in a kernel with a range prologue every other
+``√(a² + b² + …)`` (or its reciprocal) is printed as ``√S if S ≥ SCALE_BELOW else
+√(Σ (2^600 a)²) · 2^-600`` (:func:`robust_norms`): exact power-of-two scaling and
+correctly rounded operations only, so every target computes the same bits.
 """
 
 from __future__ import annotations
@@ -30,8 +31,8 @@ from dataclasses import dataclass
 from functools import lru_cache
 
 import sympy as sp
-from sympy.codegen.cfunctions import hypot
 
+from .. import tolerances
 from ._program import count_operations, program
 from .api import Function, Input
 from .jacobians import blocks
@@ -136,18 +137,23 @@ def _is_sum_of_squares(expr: sp.Expr) -> bool:
 
 
 def robust_norms(expr: sp.Expr) -> sp.Expr:
-    """``expr`` with every ``(a² + b² + …)^(±½)`` as ``hypot(hypot(a, b), …)^(±1)``."""
+    """``expr`` with every ``(a² + b² + …)^(±½)`` computed at its own scale where the sum of
+    squares ``S`` is below ``SCALE_BELOW`` (the parts are then below ``2^-300``: scaled by
+    ``2^600``, exactly, they square without underflow)."""
+    low = tolerances.SCALE_BELOW
+    up, down = sp.Float(1 / low, 20), sp.Float(low, 20)  # 2^±600, printed to round-trip exactly
 
-    def nested(node: sp.Pow) -> sp.Expr:
-        bases = [t.base for t in sp.Add.make_args(node.base)]
-        norm = bases[0]
-        for base in bases[1:]:
-            norm = hypot(norm, base)
+    def scaled(node: sp.Pow) -> sp.Expr:
+        total = node.base
+        parts = [sp.Mul(up, t.base, evaluate=False) for t in sp.Add.make_args(total)]
+        rescued = sp.Mul(down, sp.sqrt(sp.Add(*[sp.Pow(p, 2, evaluate=False) for p in parts], evaluate=False)),
+                         evaluate=False)
+        norm = sp.Piecewise((sp.sqrt(total), total >= down), (rescued, True))
         return norm if node.exp > 0 else 1 / norm
 
     return expr.replace(
         lambda n: n.is_Pow and n.exp in (sp.S.Half, -sp.S.Half) and _is_sum_of_squares(n.base),
-        nested)
+        scaled)
 
 
 @lru_cache(maxsize=None)

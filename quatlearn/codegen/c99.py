@@ -18,6 +18,7 @@ from __future__ import annotations
 from functools import reduce
 from pathlib import Path
 
+import sympy as sp
 from sympy.printing.c import C99CodePrinter
 
 from .. import tolerances
@@ -41,6 +42,13 @@ class HeaderPrinter(SquaresAsProducts, C99CodePrinter):
 
     def __init__(self):
         super().__init__({"strict": True})
+
+    def _print_Piecewise(self, expr):
+        """``(c) ? (a) : (b)`` on one line (sympy's spreads it over several)."""
+        if len(expr.args) != 2 or expr.args[1].cond is not sp.true:
+            return super()._print_Piecewise(expr)
+        (value, condition), (otherwise, _) = expr.args
+        return f"(({self._print(condition)}) ? ({self._print(value)}) : ({self._print(otherwise)}))"
 
 
 def _parameters(kernel: Kernel) -> str:

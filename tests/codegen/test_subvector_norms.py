@@ -3,8 +3,8 @@ and axis v/‖v‖ of quaternions whose components differ wildly in magnitude, i
 against mpmath.
 
 The range prologue scales a quaternion by its largest component, so ``w = 1`` with
-``v = 1e-200`` is "in range" while ``‖v‖² = 1e-400`` underflows; the kernels print such
-norms as nested ``hypot`` (``_kernel.robust_norms``).
+``v = 1e-200`` is "in range" while ``‖v‖² = 1e-400`` underflows; the kernels compute such
+norms at their own exact power-of-two scale below the range (``_kernel.robust_norms``).
 """
 
 from __future__ import annotations
@@ -22,7 +22,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import quatlearn
-from quatlearn import _backend, scalar
+from quatlearn import _backend, scalar, tolerances
 from quatlearn._generated import batched_numba, batched_numpy
 from quatlearn._generated import scalar as generated
 from quatlearn.codegen import GENERATED
@@ -133,6 +133,7 @@ def test_batched_targets_angle_and_axis(rows):
     for angle, axis in results:
         for row, value in zip(rows, angle):
             _assert_angle(value, row)
+            assert value == generated.rotation_angle(row), "every target computes the same bits"
         for row, value in zip(moving, axis):
             _assert_axis(value, tuple(row))
     axis, angle = quatlearn.to_axis_angle(q)  # the public API: canonical sign first
@@ -148,18 +149,23 @@ def test_batched_targets_angle_and_axis(rows):
 def test_c_header_angle_and_axis(c_angle, q):
     angle, axis = c_angle(q)
     _assert_angle(angle, q)
+    assert angle == generated.rotation_angle(q), "every target computes the same bits"
     if any(q[1:]):
         _assert_axis(axis, q)
 
 
-def test_sub_vector_norms_become_nested_hypot_and_whole_norms_do_not():
-    from sympy.codegen.cfunctions import hypot
-
+def test_a_part_s_norm_is_rescued_exactly_below_the_range_and_plain_inside():
     w, x, y, z = sp.symbols("w x y z", real=True)
-    assert robust_norms(2 * sp.atan2(sp.sqrt(x**2 + y**2 + z**2), w)) == 2 * sp.atan2(hypot(hypot(x, y), z), w)
-    assert robust_norms(1 / sp.sqrt(x**2 + y**2)) == 1 / hypot(x, y)
+    rescued = robust_norms(2 * sp.atan2(sp.sqrt(x**2 + y**2 + z**2), w))
+    (norm,) = rescued.atoms(sp.Piecewise)
+    (plain, condition), (scaled, _) = norm.args
+    assert plain == sp.sqrt(x**2 + y**2 + z**2) and isinstance(condition, sp.GreaterThan)
+    assert condition.lhs == x**2 + y**2 + z**2 and float(condition.rhs) == tolerances.SCALE_BELOW
     assert robust_norms(sp.sqrt(x + 1)) == sp.sqrt(x + 1)  # not a sum of squares
-    assert "hypot(hypot(x, y), z)" in (GENERATED / "scalar.py").read_text(encoding="utf-8")
+    for v in ((3e-200, 4e-200, 0.0), (TINY, 0.0, 0.0), (1e-300, 1e-310, 0.0)):
+        at = {x: v[0], y: v[1], z: v[2]}
+        assert float(scaled.xreplace(at)) == pytest.approx(math.hypot(*v), rel=EPS, abs=0)
+    assert "else (2.4099198651028841177e-181*sqrt(" in (GENERATED / "scalar.py").read_text(encoding="utf-8")
     assert generated.rotation_angle((1.0, 1e-200, 0.0, 0.0)) == 2e-200
     axis, angle = scalar.to_axis_angle((1.0, 0.0, -1e-300, 0.0))
     assert angle == 2e-300 and axis == pytest.approx((0.0, -1.0, 0.0), rel=EPS, abs=0)
