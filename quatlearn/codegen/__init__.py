@@ -6,7 +6,8 @@
 []
 
 Every target prints the same CSE'd kernels (``_kernel.py``) from the same table of
-functions (``specs.py``). Output is deterministic: no timestamps, fixed order. The
+functions (``specs.py``: public :class:`Function` objects, declared and validated as your own
+are, compiled by the same CSE step). Output is deterministic: no timestamps, fixed order. The
 sympy version that produced the committed files is recorded in ``manifest.json``
 (not in the headers), so that ``check`` can tell drift from a sympy upgrade: with
 the same sympy the text must match; with another sympy the Python-syntax targets

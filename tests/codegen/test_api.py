@@ -3,15 +3,19 @@ Jacobians, the generated package's behaviour, the example spec, random round tri
 
 from __future__ import annotations
 
+import contextlib
 import importlib.util
+import io
 import subprocess
 import sys
+from functools import lru_cache
 from pathlib import Path
+from xml.etree import ElementTree
 
 import numpy as np
 import pytest
 import sympy as sp
-from hypothesis import HealthCheck, given, settings
+from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from quatlearn import derive
@@ -23,14 +27,16 @@ from quatlearn.derive.symbols import point_symbols, quaternion_symbols, rpy_symb
 ROOT = Path(__file__).resolve().parents[2]
 
 
-def builtins() -> list[Function]:
-    """multiply, rotate, to_matrix, from_rpy from the derivation results specs.py uses."""
+@lru_cache(maxsize=1)
+def builtins() -> tuple[Function, ...]:
+    """multiply, rotate, to_matrix, from_rpy from the derivation results specs.py uses (built
+    once: each construction validates)."""
     p = Quaternion("p", quaternion_symbols("1"), unit=False)
     q2 = Quaternion("q", quaternion_symbols("2"), unit=False)
     q = Quaternion("q", quaternion_symbols(), unit=False)
     v = Vector("v", point_symbols())
     roll, pitch, yaw = (Scalar(n, s, angle=True) for n, s in zip(("roll", "pitch", "yaw"), rpy_symbols()))
-    return [
+    return (
         Function.from_derivation("multiply", "product", "product", (p, q2), "Hamilton product p q.",
                                  jacobians=("p", "q")),
         Function.from_derivation("rotate", "point-rotation", "rotated_cross_form", (q, v),
@@ -39,7 +45,7 @@ def builtins() -> list[Function]:
                                  "Rotation matrix of q, row-major (q ≠ 0).", jacobians=("q",)),
         Function.from_derivation("from_rpy", "rpy-to-quaternion", "quaternion", (roll, pitch, yaw),
                                  "q_z(yaw) q_y(pitch) q_x(roll).", jacobians=("roll", "pitch", "yaw")),
-    ]
+    )
 
 
 def _import(path: Path):
@@ -54,6 +60,39 @@ def package(tmp_path_factory):
     directory = tmp_path_factory.mktemp("builtins")
     write_package(builtins(), directory, targets=("python", "numpy"), module="slides")
     return directory
+
+
+@pytest.fixture(scope="module")
+def example(tmp_path_factory):
+    """The example spec through the CLI: its folder and what the CLI printed."""
+    directory = tmp_path_factory.mktemp("example")
+    printed = io.StringIO()
+    with contextlib.redirect_stdout(printed):
+        code = main(["codegen", "--spec", str(ROOT / "examples" / "attitude_residual.py"), "--out", str(directory),
+                     "--jacobians", "--report"])
+    assert code == 0
+    return directory, printed.getvalue()
+
+
+@pytest.fixture(scope="module")
+def removable(tmp_path_factory):
+    """sin t/t at 0 and log s/(s − 1) at s = 1: removable singularities, every target."""
+    directory = tmp_path_factory.mktemp("removable")
+    t, s = Scalar("t", angle=True), Scalar("s", interval=(0.1, 3.0))
+    (x,), (y,) = t.symbols, s.symbols
+    functions = [Function("sinc", (t,), sp.sin(x) / x, "sin t / t.", jacobians=("t",)),
+                 Function("log_ratio", (s, t), sp.Matrix([sp.log(y) / (y - 1), x * y]), "log s/(s − 1).",
+                          jacobians=("s", "t"))]
+    write_package(functions, directory, module="removable")
+    return directory
+
+
+@pytest.fixture(scope="module")
+def generated_tests(package, example, removable, random_packages):
+    """The generated test files of every package of this module, run by one pytest process
+    (its start-up and imports are paid once): per file, the outcome of each of its tests."""
+    return _pytest(package / "test_slides.py", example[0] / "test_attitude_residual.py",
+                   removable / "test_removable.py", *(path for path, _ in random_packages))
 
 
 @pytest.fixture(scope="module")
@@ -181,15 +220,34 @@ def test_the_python_target_returns_tuples_and_names_bad_arguments(package):
         scalar.from_rpy(0.0, "up", 0.0)
 
 
-def test_the_generated_test_file_passes(package):
-    result = _pytest(package / "test_slides.py")
-    assert result.returncode == 0, result.stdout[-3000:]
-    assert " passed" in result.stdout and "skipped" not in result.stdout
+def test_the_generated_test_file_passes(generated_tests):
+    _assert_passed(generated_tests, "test_slides")
 
 
-def _pytest(path: Path) -> subprocess.CompletedProcess:
-    return subprocess.run([sys.executable, "-m", "pytest", "-q", "-p", "no:cacheprovider", str(path)],
-                          cwd=path.parent, capture_output=True, text=True)
+def _pytest(*paths: Path) -> dict[str, list[tuple[str, str, str]]]:
+    """Run the generated test files in one pytest process: ``{file stem: [(test, outcome,
+    message)]}`` (outcome ``passed``, ``failed``, ``error`` or ``skipped``), from its JUnit XML."""
+    report = paths[0].parent / "generated-tests.xml"
+    result = subprocess.run([sys.executable, "-m", "pytest", "-q", "-p", "no:cacheprovider", f"--junitxml={report}",
+                             *map(str, paths)], cwd=paths[0].parent, capture_output=True, text=True)
+    outcomes: dict[str, list[tuple[str, str, str]]] = {p.stem: [] for p in paths}
+    for case in ElementTree.parse(report).iter("testcase"):
+        stem = next((part for part in case.get("classname", "").split(".") if part in outcomes), None)
+        found = [(child.tag, child.get("message", "") + (child.text or "")) for child in case
+                 if child.tag in ("failure", "error", "skipped")]
+        outcome, message = found[0] if found else ("passed", "")
+        outcomes.setdefault(stem or "?", []).append((case.get("name"), outcome.replace("failure", "failed"), message))
+    if "?" in outcomes or result.returncode not in (0, 1):  # a file that did not even collect
+        pytest.fail(f"the generated tests did not run: {result.stdout[-3000:]}")
+    return outcomes
+
+
+def _assert_passed(outcomes, stem: str) -> None:
+    """Every test of the file ran and passed (none skipped: every target is available here)."""
+    cases = outcomes[stem]
+    assert cases, f"{stem}: no tests ran"
+    bad = [(name, outcome, message[-1500:]) for name, outcome, message in cases if outcome != "passed"]
+    assert not bad, f"{stem}: {bad}"
 
 
 # -- the API itself ------------------------------------------------------------------------------
@@ -243,16 +301,13 @@ def test_write_package_refuses_unknown_targets_and_bad_module_names(tmp_path):
 # -- the example spec and random round trips through every target --------------------------------
 
 
-def test_the_example_spec_generates_a_package_whose_tests_pass(tmp_path, capsys):
-    spec = ROOT / "examples" / "attitude_residual.py"
-    assert main(["codegen", "--spec", str(spec), "--out", str(tmp_path), "--jacobians", "--report"]) == 0
-    assert "| attitude_residual | value, d_q, d_q_tangent, d_v |" in capsys.readouterr().out
-    header = (tmp_path / "attitude_residual.h").read_text(encoding="utf-8")
+def test_the_example_spec_generates_a_package_whose_tests_pass(example, generated_tests):
+    directory, printed = example
+    assert "| attitude_residual | value, d_q, d_q_tangent, d_v |" in printed
+    header = (directory / "attitude_residual.h").read_text(encoding="utf-8")
     assert "static inline void rotate_by_rotation_vector_with_jacobians(" in header
     assert "Removable singularity: for ‖w‖ <" in header
-    result = _pytest(tmp_path / "test_attitude_residual.py")
-    assert result.returncode == 0, result.stdout[-3000:]
-    assert "skipped" not in result.stdout
+    _assert_passed(generated_tests, "test_attitude_residual")
 
 
 KINDS = {
@@ -281,14 +336,33 @@ def random_functions(draw):
     return Function("random_formula", arguments, expression, "A random formula.", jacobians=jacobians)
 
 
-@given(random_functions())
-@settings(max_examples=2, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
-def test_random_formulas_round_trip_through_every_target(tmp_path_factory, function):
-    directory = tmp_path_factory.mktemp("random")
-    write_package([function], directory, module="rand")
-    result = _pytest(directory / "test_rand.py")
-    assert result.returncode == 0, result.stdout[-3000:]
-    assert "skipped" not in result.stdout
+@pytest.fixture(scope="module")
+def random_packages(tmp_path_factory):
+    """Packages of random formulas drawn by hypothesis (the simplest formula, then random ones),
+    each written here and tested in the one pytest process of ``generated_tests``."""
+    tests = []
+
+    @given(random_functions())
+    @settings(max_examples=RANDOM_FORMULAS, deadline=None, database=None)
+    def write(function):
+        module = f"rand{len(tests)}"
+        directory = tmp_path_factory.mktemp(module)
+        write_package([function], directory, module=module)
+        tests.append((directory / f"test_{module}.py", function))
+
+    write()
+    return tests
+
+
+#: how many random formulas round-trip through every target
+RANDOM_FORMULAS = 2
+
+
+def test_random_formulas_round_trip_through_every_target(random_packages, generated_tests):
+    assert len(random_packages) == RANDOM_FORMULAS
+    for path, function in random_packages:
+        cases = generated_tests[path.stem]
+        assert cases and all(outcome == "passed" for _, outcome, _ in cases), (function.expression, cases)
 
 
 @pytest.mark.parametrize("text", ["y/x**2", "-1/x**2", "-y*x**2/(x + 1)**2", "2/x**2 - 1/y**2", "x**-3"])
@@ -339,16 +413,8 @@ def test_a_precondition_is_checked_by_every_target(tmp_path):
     assert library.call(3.0, 1.0, pointer) == 0 and out.tolist() == [0.5, 3.0]
 
 
-def test_removable_singularities_round_trip_through_every_target(tmp_path):
-    """sin t/t at 0 and log s/(s − 1) at s = 1: the branch and its neighbourhood in every target."""
-    t, s = Scalar("t", angle=True), Scalar("s", interval=(0.1, 3.0))
-    (x,), (y,) = t.symbols, s.symbols
-    functions = [Function("sinc", (t,), sp.sin(x) / x, "sin t / t.", jacobians=("t",)),
-                 Function("log_ratio", (s, t), sp.Matrix([sp.log(y) / (y - 1), x * y]), "log s/(s − 1).",
-                          jacobians=("s", "t"))]
-    write_package(functions, tmp_path, module="removable")
-    header = (tmp_path / "removable.h").read_text(encoding="utf-8")
+def test_removable_singularities_round_trip_through_every_target(removable, generated_tests):
+    """The branch and its neighbourhood in every target (the generated test checks them)."""
+    header = (removable / "removable.h").read_text(encoding="utf-8")
     assert "if ((s - 1)*(s - 1) < " in header and "if (t*t < " in header
-    result = _pytest(tmp_path / "test_removable.py")
-    assert result.returncode == 0, result.stdout[-3000:]
-    assert "skipped" not in result.stdout
+    _assert_passed(generated_tests, "test_removable")
