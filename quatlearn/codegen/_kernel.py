@@ -33,7 +33,7 @@ from functools import lru_cache
 import sympy as sp
 
 from .. import tolerances
-from ._program import count_operations, program
+from ._program import OperationCount, count_operations, program
 from .api import Function, Input
 from .jacobians import blocks
 from .specs import specs

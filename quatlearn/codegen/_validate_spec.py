@@ -122,16 +122,19 @@ def _check_real(function) -> None:
         values = function.domain.sample([s.name for s in symbols], rng)
         point = {s: values[s.name] for s in symbols}
         for entry in entries:
-            value = complex(entry.evalf(30, subs=point)) if _finite(entry, point) else 0j
+            value = _value(entry, point)
             if abs(value.imag) > 1e-12 * (1 + abs(value.real)):
                 where = ", ".join(f"{k} = {v:.3g}" for k, v in sorted(values.items()))
                 raise function.error(f"the expression is complex-valued at {where} (inside its domain "
                                      f"{function.domain.describe()}); declare a domain where it is real")
 
 
-def _finite(entry, point) -> bool:
+def _value(entry, point) -> complex:
+    """``entry`` at ``point`` (30 digits, evaluated once); 0 where it is not a finite number."""
     try:
         value = entry.evalf(30, subs=point)
     except (ZeroDivisionError, ValueError, TypeError, ArithmeticError):
-        return False
-    return bool(value.is_number) and not value.has(sp.nan, sp.zoo, sp.oo, -sp.oo)
+        return 0j
+    if not value.is_number or value.has(sp.nan, sp.zoo, sp.oo, -sp.oo):
+        return 0j
+    return complex(value)

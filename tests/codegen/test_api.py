@@ -22,30 +22,22 @@ from quatlearn import derive
 from quatlearn.cli import main
 from quatlearn.codegen import Function, Matrix3, Quaternion, Scalar, SpecError, Vector, write_package
 from quatlearn.codegen._program import compile_function
-from quatlearn.derive.symbols import point_symbols, quaternion_symbols, rpy_symbols
+from quatlearn.codegen.specs import specs
+from quatlearn.derive.symbols import quaternion_symbols
 
 ROOT = Path(__file__).resolve().parents[2]
 
 
 @lru_cache(maxsize=1)
 def builtins() -> tuple[Function, ...]:
-    """multiply, rotate, to_matrix, from_rpy from the derivation results specs.py uses (built
-    once: each construction validates)."""
-    p = Quaternion("p", quaternion_symbols("1"), unit=False)
-    q2 = Quaternion("q", quaternion_symbols("2"), unit=False)
-    q = Quaternion("q", quaternion_symbols(), unit=False)
-    v = Vector("v", point_symbols())
-    roll, pitch, yaw = (Scalar(n, s, angle=True) for n, s in zip(("roll", "pitch", "yaw"), rpy_symbols()))
-    return (
-        Function.from_derivation("multiply", "product", "product", (p, q2), "Hamilton product p q.",
-                                 jacobians=("p", "q")),
-        Function.from_derivation("rotate", "point-rotation", "rotated_cross_form", (q, v),
-                                 "Vector part of q (0, v) q⁻¹ (q ≠ 0).", jacobians=("q", "v")),
-        Function.from_derivation("to_matrix", "rotation-matrix", "matrix_any_norm", (q,),
-                                 "Rotation matrix of q, row-major (q ≠ 0).", jacobians=("q",)),
-        Function.from_derivation("from_rpy", "rpy-to-quaternion", "quaternion", (roll, pitch, yaw),
-                                 "q_z(yaw) q_y(pitch) q_x(roll).", jacobians=("roll", "pitch", "yaw")),
-    )
+    """multiply, rotate, to_matrix, from_rpy: rows of the built-in table (``specs.py``, public
+    Functions) declared again with Jacobians (and without the degrees only quatlearn's own
+    generated code prints); built once, each construction validates."""
+    rows = {f.name: f for f in specs()}
+    wanted = {"multiply": ("p", "q"), "rotate": ("q", "v"), "to_matrix": ("q",), "from_rpy": ("roll", "pitch", "yaw")}
+    return tuple(Function.from_derivation(name, rows[name].derivation, rows[name].result, rows[name].arguments,
+                                          rows[name].doc, jacobians=jacobians)
+                 for name, jacobians in wanted.items())
 
 
 def _import(path: Path):
