@@ -1,17 +1,28 @@
-"""One CSE pass per generated function, shared by every target.
+"""quatlearn's own generated functions compiled for the built-in emitters, shared by every target.
 
-A :class:`Kernel` is what every emitter prints: the argument symbols, the common
-subexpressions as ``(temporary, expression)`` assignments, and the output components.
-Because all targets print the same kernel, they evaluate the same arithmetic.
+A :class:`Kernel` is what every emitter of ``quatlearn/_generated/`` prints: a built-in
+:class:`~quatlearn.codegen.api.Function` (``specs.py``) compiled by the same CSE step as a
+user's (``_program.program`` over its value block), i.e. the common subexpressions as
+``(temporary, expression)`` assignments and the output components. Because all targets
+print the same kernel, they evaluate the same arithmetic.
 
 It also says what each target prints around the formulas, the *range prologue*: for
-every argument the spec declares homogeneous (:class:`Scaled`, degree proved here), the
+every argument the function declares homogeneous (:class:`Scaled`, degree proved when the
+function was made), the
 sum of squares of the components the formula reads is tested against
 ``tolerances.SCALE_BELOW``/``SCALE_ABOVE`` (and reused by the formulas where they sum the
 same squares); outside (rare) the argument is scaled by an exact power of two, the sum
 recomputed, and the output scaled by that power to the degree. The same test is where a
 target that reports bad input (Python, Numba) notices inf and NaN; the components it does
 not cover are :attr:`Kernel.finite_symbols`, tested for being finite on their own.
+
+The range test bounds the sum of squares of the whole argument, not of a part of it: the
+norm of a sub-vector (``‖v‖`` of the rotation angle ``2 atan2(‖v‖, w)``) may underflow
+with the argument in range (``w = 1, v = 1e-200``; it cannot overflow: its squares are at
+most a small multiple of the whole's). So in a kernel with a range prologue every other
+``√(a² + b² + …)`` (or its reciprocal) is printed as ``√S if S ≥ SCALE_BELOW else
+√(Σ (2^600 a)²) · 2^-600`` (:func:`robust_norms`): exact power-of-two scaling and
+correctly rounded operations only, so every target computes the same bits.
 """
 
 from __future__ import annotations
@@ -21,15 +32,18 @@ from functools import lru_cache
 
 import sympy as sp
 
-from .homogeneity import prove
-from .specs import Argument, FunctionSpec, specs
+from .. import tolerances
+from ._program import OperationCount, count_operations, program
+from .api import Function, Input
+from .jacobians import blocks
+from .specs import specs
 
 
 @dataclass(frozen=True)
 class Scaled:
     """An argument evaluated at an exact power-of-two scale when out of range."""
 
-    argument: Argument
+    argument: Input
     #: ``f(s·a) = s^degree f(a)``
     degree: int
     #: the components the formula reads: the range test's sum of squares
@@ -56,7 +70,8 @@ class Scaled:
 
 @dataclass(frozen=True)
 class Kernel:
-    spec: FunctionSpec
+    #: the built-in function (``specs.py``)
+    spec: Function
     temporaries: tuple[tuple[sp.Symbol, sp.Expr], ...]
     outputs: tuple[sp.Expr, ...]
     scaled: tuple[Scaled, ...] = ()
@@ -109,72 +124,59 @@ class Kernel:
         return free | {symbol for s in self.scaled for symbol in s.symbols}
 
 
-def _temporaries():
-    return sp.numbered_symbols("tmp", real=True)
+def scaled_arguments(function: Function, used: set[sp.Symbol]) -> tuple[Scaled, ...]:
+    """The function's declared (and proved) degrees as range prologues over the components
+    its formulas read."""
+    return tuple(Scaled(function.argument(name), degree,
+                        tuple(s for s in function.argument(name).symbols if s in used))
+                 for name, degree in function.degrees)
 
 
-def scaled_arguments(spec: FunctionSpec, outputs: list[sp.Expr], used: set[sp.Symbol]) -> tuple[Scaled, ...]:
-    """The spec's declared degrees, each proved, as range prologues."""
-    arguments = {a.name: a for a in spec.arguments}
-    scaled = []
-    for name, degree in spec.degrees:
-        argument = arguments[name]
-        prove(spec.name, outputs, argument.symbols, name, degree)
-        scaled.append(Scaled(argument, degree, tuple(s for s in argument.symbols if s in used)))
-    if sum(1 for s in scaled if s.degree) > 1:
-        raise ValueError(f"codegen: {spec.name} may scale its output by one argument only")
-    return tuple(scaled)
+def _is_sum_of_squares(expr: sp.Expr) -> bool:
+    return isinstance(expr, sp.Add) and all(t.is_Pow and t.exp == 2 for t in expr.args)
+
+
+def robust_norms(expr: sp.Expr) -> sp.Expr:
+    """``expr`` with every ``(a² + b² + …)^(±½)`` computed at its own scale where the sum of
+    squares ``S`` is below ``SCALE_BELOW`` (the parts are then below ``2^-300``: scaled by
+    ``2^600``, exactly, they square without underflow)."""
+    low = tolerances.SCALE_BELOW
+    up, down = sp.Float(1 / low, 20), sp.Float(low, 20)  # 2^±600, printed to round-trip exactly
+
+    def scaled(node: sp.Pow) -> sp.Expr:
+        total = node.base
+        parts = [sp.Mul(up, t.base, evaluate=False) for t in sp.Add.make_args(total)]
+        rescued = sp.Mul(down, sp.sqrt(sp.Add(*[sp.Pow(p, 2, evaluate=False) for p in parts], evaluate=False)),
+                         evaluate=False)
+        norm = sp.Piecewise((sp.sqrt(total), total >= down), (rescued, True))
+        return norm if node.exp > 0 else 1 / norm
+
+    return expr.replace(
+        lambda n: n.is_Pow and n.exp in (sp.S.Half, -sp.S.Half) and _is_sum_of_squares(n.base),
+        scaled)
 
 
 @lru_cache(maxsize=None)
 def kernel(name: str) -> Kernel:
-    """CSE of the named spec's output expressions, with its proved range prologue (cached)."""
-    spec = next(s for s in specs() if s.name == name)
-    outputs = [sp.sympify(e) for e in spec.expressions()]
-    replacements, reduced = sp.cse(outputs, symbols=_temporaries(), optimizations="basic")
-    plain = Kernel(spec, tuple(replacements), tuple(reduced))
-    scaled = scaled_arguments(spec, outputs, plain.used_symbols())
+    """The named built-in function's CSE (``_program``), with its range prologue (cached)."""
+    function = next(f for f in specs() if f.name == name)
+    value = program(blocks(function, with_jacobians=False))
+    plain = Kernel(function, value.temporaries, value.outputs[0][1])
+    scaled = scaled_arguments(function, plain.used_symbols())
     # where a formula sums the same squares as the range test, it reads the test's variable
     reuse = {sp.Add(*[c**2 for c in s.symbols]): s.squares_symbol for s in scaled if len(s.symbols) > 1}
-    temporaries = tuple((t, e.xreplace(reuse)) for t, e in plain.temporaries)
-    return Kernel(spec, temporaries, tuple(e.xreplace(reuse) for e in plain.outputs), scaled)
+
+    def rewrite(e: sp.Expr) -> sp.Expr:  # the remaining norms are of parts: see the module doc
+        e = e.xreplace(reuse)
+        return robust_norms(e) if scaled else e
+
+    temporaries = tuple((t, rewrite(e)) for t, e in plain.temporaries)
+    return Kernel(function, temporaries, tuple(rewrite(e) for e in plain.outputs), scaled)
 
 
 def kernels(target: str | None = None) -> list[Kernel]:
     """The kernels ``target`` emits (all by default), in the order of ``specs()``."""
     return [kernel(s.name) for s in specs() if target is None or target in s.targets]
-
-
-@dataclass(frozen=True)
-class OperationCount:
-    multiplications: int
-    additions: int
-    calls: int
-
-    def __add__(self, other: OperationCount) -> OperationCount:
-        return OperationCount(
-            self.multiplications + other.multiplications,
-            self.additions + other.additions,
-            self.calls + other.calls,
-        )
-
-
-_MULTIPLICATIVE = {"MUL", "DIV", "POW", "NEG"}
-_ADDITIVE = {"ADD", "SUB"}
-
-
-def count_operations(exprs) -> OperationCount:
-    """Multiplications (with divisions, powers, negations), additions (with subtractions), calls."""
-    counts: dict[str, int] = {}
-    for term in sp.Add.make_args(sp.count_ops(list(exprs), visual=True)):
-        coefficient, operation = term.as_coeff_Mul()
-        if isinstance(operation, sp.Symbol):
-            counts[operation.name] = int(coefficient)
-    return OperationCount(
-        sum(v for k, v in counts.items() if k in _MULTIPLICATIVE),
-        sum(v for k, v in counts.items() if k in _ADDITIVE),
-        sum(v for k, v in counts.items() if k not in _MULTIPLICATIVE | _ADDITIVE),
-    )
 
 
 def operation_report(k: Kernel) -> tuple[OperationCount, OperationCount]:
