@@ -43,6 +43,8 @@ __all__ = ["Case", "Check", "Context", "ExpressionCheck", "FunctionCheck"]
 
 #: failing cases shown per check
 SHOWN = 3
+#: a mistake model's prediction that the call raises
+_RAISES = object()
 
 
 @dataclass(frozen=True)
@@ -88,6 +90,9 @@ class FunctionCheck:
     mistakes: tuple[Mistake, ...] = ()
     hidden: bool = False
     expected: list = field(init=False, repr=False)
+    #: each mistake model's prediction per case, computed once (a model is a function of the
+    #: case's arguments alone): the key is (mistake index, case index)
+    _predictions: dict = field(init=False, repr=False, default_factory=dict)
 
     def __post_init__(self):
         self.expected = [_plain(self.reference(*case.args)) for case in self.cases]
@@ -141,17 +146,26 @@ class FunctionCheck:
         reference somewhere (so that it really is a different answer)."""
         if any(kind == "unreadable" for kind, _ in outcomes):
             return None
-        for candidate in self.mistakes:
-            if self._reproduces(candidate, outcomes):
+        for number, candidate in enumerate(self.mistakes):
+            if self._reproduces(number, outcomes):
                 return candidate
         return None
 
-    def _reproduces(self, candidate: Mistake, outcomes) -> bool:
-        differs = False
-        for case, expected, (kind, got) in zip(self.cases, self.expected, outcomes):
+    def _prediction(self, number: int, index: int):
+        """What mistake ``number`` returns on case ``index``: its value, or ``_RAISES``."""
+        key = (number, index)
+        if key not in self._predictions:
             try:
-                modelled = _plain(candidate.model(*case.args))
+                self._predictions[key] = _plain(self.mistakes[number].model(*self.cases[index].args))
             except Exception:  # noqa: BLE001 — the model raising is a prediction too
+                self._predictions[key] = _RAISES
+        return self._predictions[key]
+
+    def _reproduces(self, number: int, outcomes) -> bool:
+        differs = False
+        for index, (case, expected, (kind, got)) in enumerate(zip(self.cases, self.expected, outcomes)):
+            modelled = self._prediction(number, index)
+            if modelled is _RAISES:
                 if kind != "raised":
                     return False
                 differs = True

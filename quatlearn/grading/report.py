@@ -28,6 +28,7 @@ import json
 import os
 import tempfile
 from dataclasses import dataclass, field
+from functools import lru_cache
 
 from . import messages
 
@@ -219,7 +220,7 @@ def validate_gradescope(data: dict) -> None:
         if not isinstance(data.get("score"), (int, float)) or not isinstance(data.get("tests"), list):
             raise ValueError("results.json needs a numeric 'score' and a 'tests' list") from None
         return
-    jsonschema.validate(data, GRADESCOPE_SCHEMA)
+    _check(data, _validator("gradescope"))
 
 
 def crash_result(submission: str, set_name: str, message: str) -> dict:
@@ -329,6 +330,24 @@ def record_schema() -> dict:
 
 def validate_record(data) -> None:
     """Raise ``jsonschema.ValidationError`` if ``data`` is not a record (needs jsonschema)."""
+    _check(data, _validator("record"))
+
+
+@lru_cache(maxsize=None)
+def _validator(kind: str):
+    """A Draft 2020-12 validator of ``kind`` ("gradescope" or "record"), its schema checked once
+    (``jsonschema.validate`` re-checks the schema on every call: 50 ms a record)."""
     import jsonschema
 
-    jsonschema.validate(data, record_schema(), cls=jsonschema.Draft202012Validator)
+    schema = GRADESCOPE_SCHEMA if kind == "gradescope" else record_schema()
+    jsonschema.Draft202012Validator.check_schema(schema)
+    return jsonschema.Draft202012Validator(schema)
+
+
+def _check(data, validator) -> None:
+    """Raise the error ``jsonschema.validate`` would raise (the best match), if any."""
+    from jsonschema.exceptions import best_match
+
+    error = best_match(validator.iter_errors(data))
+    if error is not None:
+        raise error
