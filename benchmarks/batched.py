@@ -142,40 +142,6 @@ def measure(
     return rows
 
 
-#: goals for small batches: at N = 1e3 no slower per call than the fastest peer; one
-#: quaternion (N = 1) in at most ONE_QUATERNION_NS per batched call
-ONE_QUATERNION_NS = 1000.0
-
-
-def small_batch_targets(rows: list[dict], peers: list[str], ops: list[str]):
-    """Targets rows for quatlearn's default (numba) backend at N = 1e3 and N = 1."""
-    from targets import DEFAULT_BACKEND, SMALL_N, Target, _Batched
-
-    b = _Batched(rows)
-    allocating, out = f"quatlearn[{DEFAULT_BACKEND}]", f"quatlearn[{DEFAULT_BACKEND}] out="
-    found = []
-    for op in ops:
-        title, goal = f"{op} N=1e3 vs the fastest peer, allocating", "≤ its time per call"
-        ours, peer = b.get(allocating, op, SMALL_N), b.fastest_peer(op, SMALL_N, peers)
-        if ours is None or peer is None:
-            found.append(Target(title, goal, "not measured", "n/a"))
-            continue
-        with_out = b.get(out, op, SMALL_N)
-        measured = (f"{ours * SMALL_N / 1e3:.3g} µs vs {peer[0]} {peer[1] * SMALL_N / 1e3:.3g} µs"
-                    + (f" (out= {with_out * SMALL_N / 1e3:.3g} µs)" if with_out else ""))
-        found.append(Target(title, goal, measured, "PASS" if ours <= peer[1] else "MISS"))
-    single = {op: b.get(allocating, op, 1) for op in ops}
-    goal = f"≤ {ONE_QUATERNION_NS:g} ns per batched call, every operation"
-    if any(ns is None for ns in single.values()) or not single:
-        found.append(Target("one quaternion (N=1), allocating", goal, "not measured", "n/a"))
-    else:
-        measured = ", ".join(f"{op} {ns:.0f} ns" for op, ns in single.items())
-        ok = max(single.values()) <= ONE_QUATERNION_NS
-        found.append(Target("one quaternion (N=1), allocating", goal, measured,
-                            "PASS" if ok else "MISS"))
-    return found
-
-
 # --- where a small batched call spends its time -------------------------------------------
 
 #: op -> (quatlearn function, the generated kernel, inputs)

@@ -7,7 +7,7 @@
 *cold* with ``QUATLEARN_CACHE_DIR`` pointing at an empty folder (the reference trees are
 derived with sympy), *warm* as the median of ``--runs`` runs once the cache is written (what
 a student, and every Gradescope submission after ``quatlearn exercise prepare``, gets).
-Goals (issue "Grading you can trust"): check ≤ 2 s, grade --json ≤ 3 s warm, on 2 cores.
+Goals: check ≤ 2 s, grade --json ≤ 3 s warm, on 2 cores.
 
 **batch** — ``--count`` submissions of ``--batch-set`` — a class-like mix of right answers
 (the set's solution), untouched templates (``student.py`` and ``student.ipynb``) and

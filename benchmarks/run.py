@@ -5,7 +5,7 @@
 Measures the STREAM triad bandwidth, then batched float64 operations for quatlearn
 (numba and numpy backends, with ``out=`` and allocating) and every peer, single
 quaternion calls, import time and the first batched call; writes a Markdown report
-and prints it, with PASS / MISS for each target of the issue. Each measurement runs
+and prints it, with PASS / MISS for each goal (`targets.py`). Each measurement runs
 in its own fresh process (``worker.py``), with OPENBLAS_CORETYPE / OPENBLAS_L2_SIZE
 removed from that process's environment. A full run takes a few minutes on 2 cores;
 ``--quick`` stops at N = 1e6 and runs in well under a minute.
@@ -28,7 +28,7 @@ sys.path.insert(0, str(HERE))
 
 import machine
 import startup
-from batched import Row, small_batch_targets
+from batched import Row
 from cases import OPERATIONS
 from dask_cluster import dask_targets
 from dask_cluster import existing_section as dask_section
@@ -36,7 +36,7 @@ from dask_cluster import stored_results as dask_results
 from peers import PEERS
 from report import render
 from scalar import LIBRARIES, SCALAR_OPS
-from targets import batched_targets, scalar_targets, startup_targets
+from targets import batched_targets, scalar_targets, small_batch_targets, startup_targets
 
 BACKENDS = ("numba", "numpy")
 

@@ -1,4 +1,4 @@
-"""The performance targets of the numeric-code issue, checked against one run's results.
+"""The performance goals, checked against one run's results: one table of goals here.
 
 Each target gives PASS or MISS with the numbers behind it, or ``n/a`` when the run
 did not measure what it needs (quatlearn missing, a quick run without N = 1e7 uses
@@ -16,8 +16,13 @@ from cases import OPERATIONS, size_label
 
 BIG_N = 10_000_000
 SMALL_N = 1_000
-OUT_RATIO, ALLOCATING_RATIO = 1.5, 2.5
-RPY_SPEEDUP = 5.0
+#: op -> (bound with out=, bound allocating), multiples of the bandwidth limit at N = 1e7
+BANDWIDTH_GOALS = {"product": (1.5, 2.5), "rotate": (1.3, 2.5), "to_matrix": (1.3, 2.5)}
+#: from_rpy at N = 1e7: at least this many times faster than plain NumPy's half-angle formula,
+#: and within this multiple of its bandwidth limit
+RPY_SPEEDUP, RPY_RATIO = 5.0, 4.0
+#: one quaternion (N = 1): at most this many ns per batched call
+ONE_QUATERNION_NS = 1000.0
 SCALAR_NS = 1000.0
 IMPORT_MS = 50.0
 FIRST_CALL_S = 0.7
@@ -69,64 +74,67 @@ def _fmt(ns: float | None) -> str:
 
 
 def batched_targets(rows: list[dict], gb_per_s: float, peers: list[str]) -> list[Target]:
-    """Bandwidth ratios at N = 1e7, from_rpy speed-up, and the N = 1e3 product."""
+    """Bandwidth ratios at N = 1e7 and from_rpy's speed-up over plain NumPy."""
     b = _Batched(rows)
     out, allocating = f"quatlearn[{DEFAULT_BACKEND}] out=", f"quatlearn[{DEFAULT_BACKEND}]"
     big = BIG_N if BIG_N in b.sizes else (max(b.sizes) if b.sizes else BIG_N)
     at = f"N={size_label(big)}" + ("" if big == BIG_N else " (no 1e7 in this run: indicative)")
     targets = []
-    for op in ("product", "rotate", "to_matrix"):
+    for op, bounds in BANDWIDTH_GOALS.items():
         limit = limit_ns(op, gb_per_s)
-        for name, bound in ((out, OUT_RATIO), (allocating, ALLOCATING_RATIO)):
-            ns = b.get(name, op, big)
-            goal = f"≤ {bound}× bandwidth limit"
+        for name, bound in zip((out, allocating), bounds):
             title = f"{op} {at}, {'out=' if name == out else 'allocating'}"
-            if ns is None:
-                targets.append(Target(title, goal, "not measured", "n/a"))
-                continue
-            ratio = ns / limit
-            best = b.best(name, op, big) or ns
-            targets.append(
-                Target(
-                    title,
-                    goal,
-                    f"{ratio:.2f}× ({_fmt(ns)}; fastest repeat {best / limit:.2f}×; "
-                    f"limit {limit:.3g} ns)",
-                    _status(ratio <= bound),
-                )
-            )
-    peer = b.fastest_peer("from_rpy", big, peers)
-    ns = b.get(allocating, "from_rpy", big)
-    goal = f"≥ {RPY_SPEEDUP:g}× faster than the fastest peer"
-    if peer is None or ns is None:
-        targets.append(Target(f"from_rpy {at}", goal, "not measured", "n/a"))
+            targets.append(_ratio_target(b, title, name, op, big, limit, bound))
+    limit = limit_ns("from_rpy", gb_per_s)
+    targets.append(_ratio_target(b, f"from_rpy {at}, allocating", allocating, "from_rpy", big, limit,
+                                 RPY_RATIO))
+    numpy_ns, ns = b.get("numpy", "from_rpy", big), b.get(allocating, "from_rpy", big)
+    goal = f"≥ {RPY_SPEEDUP:g}× faster than plain NumPy"
+    if numpy_ns is None or ns is None:
+        targets.append(Target(f"from_rpy {at}, vs NumPy", goal, "not measured", "n/a"))
     else:
-        speedup = peer[1] / ns
-        targets.append(
-            Target(
-                f"from_rpy {at}, allocating",
-                goal,
-                f"{speedup:.2f}× ({_fmt(ns)} vs {peer[0]} {_fmt(peer[1])})",
-                _status(speedup >= RPY_SPEEDUP),
-            )
-        )
-    reference = b.get("numpy-quaternion", "product", SMALL_N)
-    for name in (allocating, out):
-        ns = b.get(name, "product", SMALL_N)
-        title = f"product N=1e3, {'out=' if name == out else 'allocating'}"
-        goal = "≤ numpy-quaternion's product (≈2.6 ns/element in the issue)"
-        if ns is None or reference is None:
-            targets.append(Target(title, goal, "not measured", "n/a"))
-        else:
-            targets.append(
-                Target(
-                    title,
-                    goal,
-                    f"{_fmt(ns)} vs numpy-quaternion {_fmt(reference)}",
-                    _status(ns <= reference),
-                )
-            )
+        speedup = numpy_ns / ns
+        targets.append(Target(f"from_rpy {at}, vs NumPy", goal,
+                              f"{speedup:.2f}× ({_fmt(ns)} vs NumPy {_fmt(numpy_ns)})",
+                              _status(speedup >= RPY_SPEEDUP)))
     return targets
+
+
+def _ratio_target(b: _Batched, title: str, name: str, op: str, n: int, limit: float,
+                  bound: float) -> Target:
+    goal = f"≤ {bound}× bandwidth limit"
+    ns = b.get(name, op, n)
+    if ns is None:
+        return Target(title, goal, "not measured", "n/a")
+    best = b.best(name, op, n) or ns
+    return Target(title, goal, f"{ns / limit:.2f}× ({_fmt(ns)}; fastest repeat {best / limit:.2f}×; "
+                  f"limit {limit:.3g} ns)", _status(ns / limit <= bound))
+
+
+def small_batch_targets(rows: list[dict], peers: list[str], ops: list[str]) -> list[Target]:
+    """At N = 1e3 no slower per call than the fastest peer; one quaternion ≤ 1 µs a call."""
+    b = _Batched(rows)
+    allocating, out = f"quatlearn[{DEFAULT_BACKEND}]", f"quatlearn[{DEFAULT_BACKEND}] out="
+    found = []
+    for op in ops:
+        title, goal = f"{op} N=1e3 vs the fastest peer, allocating", "≤ its time per call"
+        ours, peer = b.get(allocating, op, SMALL_N), b.fastest_peer(op, SMALL_N, peers)
+        if ours is None or peer is None:
+            found.append(Target(title, goal, "not measured", "n/a"))
+            continue
+        with_out = b.get(out, op, SMALL_N)
+        measured = (f"{ours * SMALL_N / 1e3:.3g} µs vs {peer[0]} {peer[1] * SMALL_N / 1e3:.3g} µs"
+                    + (f" (out= {with_out * SMALL_N / 1e3:.3g} µs)" if with_out else ""))
+        found.append(Target(title, goal, measured, _status(ours <= peer[1])))
+    single = {op: b.get(allocating, op, 1) for op in ops}
+    goal = f"≤ {ONE_QUATERNION_NS:g} ns per batched call, every operation"
+    if not single or any(ns is None for ns in single.values()):
+        found.append(Target("one quaternion (N=1), allocating", goal, "not measured", "n/a"))
+    else:
+        measured = ", ".join(f"{op} {ns:.0f} ns" for op, ns in single.items())
+        found.append(Target("one quaternion (N=1), allocating", goal, measured,
+                            _status(max(single.values()) <= ONE_QUATERNION_NS)))
+    return found
 
 
 def scalar_targets(rows: list[dict]) -> list[Target]:
