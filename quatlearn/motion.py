@@ -16,6 +16,9 @@ Bad input is a ``ValueError`` naming the function, the argument and the first ba
 wrong shape, inf or NaN anywhere, a zero quaternion where a logarithm needs a non-zero one,
 a time step that is not positive.
 
+Every function but ``integrate`` (a scan along time) also takes Dask arrays chunked along the
+leading axes and returns a lazy Dask array, one call per chunk (see ``quatlearn._dask``).
+
 >>> to_rotvec(from_rotvec([0.0, 0.0, 1e-300]))
 array([0.e+000, 0.e+000, 1.e-300])
 
@@ -31,7 +34,7 @@ from functools import lru_cache
 
 import numpy as np
 
-from . import _backend
+from . import _backend, _dask
 from ._motion_scalar import ARGUMENTS, FRAMES, GIMBAL_LOCK_COS, METHODS
 from ._validate import kind, require_choice
 
@@ -128,6 +131,7 @@ def _scaled(q: np.ndarray, by: np.ndarray) -> np.ndarray:
 # -- exp and log ------------------------------------------------------------------------------------
 
 
+@_dask.chunked(1)
 def exp(q, out=None) -> np.ndarray:
     """``exp(q) = e^w (cos‖v‖, sin‖v‖ v/‖v‖)`` of any quaternion ``q = (w, v)`` (..., 4).
 
@@ -169,6 +173,7 @@ def _split_kernel(name: str, q: np.ndarray, *extra) -> np.ndarray:
     return result
 
 
+@_dask.chunked(1)
 def log(q, out=None) -> np.ndarray:
     """``log q = (ln‖q‖, atan2(s, w)/s · v)`` of a non-zero quaternion, s = ‖v‖ (..., 4).
 
@@ -189,6 +194,7 @@ def log(q, out=None) -> np.ndarray:
     return _store("log", result, out, q.dtype)
 
 
+@_dask.chunked(1)
 def from_rotvec(r, out=None) -> np.ndarray:
     """The unit quaternion ``exp(r/2)`` of rotation vectors ``r`` (..., 3): the angle ‖r‖ about
     r/‖r‖; w ≥ 0 for ‖r‖ ≤ π. Small angles use the derived Taylor branch (exact to an ulp)."""
@@ -203,6 +209,7 @@ def _canonical(q: np.ndarray) -> np.ndarray:
     return canonical
 
 
+@_dask.chunked(1)
 def to_rotvec(q, out=None) -> np.ndarray:
     """The canonical rotation vector of non-zero quaternions (..., 4) → (..., 3): the sign with
     w ≥ 0, so the angle is in [0, π]; any positive scale of q gives the same vector.
@@ -335,6 +342,7 @@ def _scan_numpy(kernel, method, renormalize, q, w0, w1, w2, h, out):
 # -- angular velocity -------------------------------------------------------------------------------
 
 
+@_dask.chunked(1, 1, 0)
 def angular_velocity(q1, q2, dt, frame: str = "body", out=None) -> np.ndarray:
     """The constant rate ω that turns ``q1`` into ``q2`` in ``dt`` (..., 3):
     ``r(q1* q2)/dt`` in the body frame, ``r(q2 q1*)/dt`` in the world frame, with r the
@@ -357,6 +365,7 @@ def angular_velocity(q1, q2, dt, frame: str = "body", out=None) -> np.ndarray:
 # -- roll, pitch, yaw rates ------------------------------------------------------------------------
 
 
+@_dask.chunked(1, 1)
 def rpy_rates_to_omega(rpy, rates, frame: str = "body", out=None) -> np.ndarray:
     """ω = E(φ, θ) (φ̇, θ̇, ψ̇) (body) or E_world(θ, ψ) (φ̇, θ̇, ψ̇) (world); rpy = (roll,
     pitch, yaw) and rates on the last axis (..., 3). Defined everywhere, gimbal lock included."""
@@ -367,6 +376,7 @@ def rpy_rates_to_omega(rpy, rates, frame: str = "body", out=None) -> np.ndarray:
     return _store(function, kernel(rpy, rates), out, _dtype(rpy, rates))
 
 
+@_dask.chunked(1, 1)
 def omega_to_rpy_rates(rpy, omega, frame: str = "body", out=None) -> np.ndarray:
     """(φ̇, θ̇, ψ̇) = E⁻¹ ω of angular velocities (..., 3) at attitudes rpy (..., 3).
 

@@ -18,7 +18,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import quatlearn as ql
-from quatlearn import _dask, numeric
+from quatlearn import _dask, motion, numeric
 
 da = pytest.importorskip("dask.array")
 import dask  # noqa: E402
@@ -39,6 +39,8 @@ def _inputs(n: int) -> dict[str, np.ndarray]:
         "v": RNG.standard_normal((n, 3)), "axis": RNG.standard_normal((n, 3)),
         "angle": RNG.uniform(-3, 3, n), "m": ql.to_matrix(q), "roll": RNG.uniform(-3, 3, n),
         "pitch": RNG.uniform(-1.5, 1.5, n), "yaw": RNG.uniform(-3, 3, n),
+        "r": RNG.uniform(-2, 2, (n, 3)), "dt": RNG.uniform(0.01, 1, n),
+        "rpy": RNG.uniform(-1.5, 1.5, (n, 3)), "rates": RNG.standard_normal((n, 3)),
     }
 
 
@@ -49,11 +51,17 @@ CALLS = {
     "to_axis_angle": ("q",), "rotate": ("q", "v"), "to_matrix": ("q",), "from_matrix": ("m",),
     "from_rpy": ("roll", "pitch", "yaw"), "to_rpy": ("q",), "slerp": ("q0", "q1", "t"),
     "to_xyzw": ("q",), "from_xyzw": ("q",),
+    "exp": ("q",), "log": ("q",), "from_rotvec": ("r",), "to_rotvec": ("q",),
+    "angular_velocity": ("q0", "q1", "dt"), "rpy_rates_to_omega": ("rpy", "rates"),
+    "omega_to_rpy_rates": ("rpy", "rates"),
 }
 
 
 def test_every_public_array_function_is_covered():
-    assert set(CALLS) == set(numeric.__all__) - {"identity"}
+    """Every batched function but identity (no array argument) and integrate (a scan along
+    time, not chunk by chunk)."""
+    functions = {name for name in motion.__all__ if callable(getattr(motion, name))}
+    assert set(CALLS) == (set(numeric.__all__) | functions) - {"identity", "integrate"}
 
 
 def _same(lazy, eager) -> None:
