@@ -31,6 +31,7 @@ import numpy as np
 
 from . import _backend, _dask
 from ._generated.signatures import ARGUMENTS, SIGNATURES
+from ._validate import kind
 
 _FLOATS = (np.dtype(np.float64), np.dtype(np.float32))
 
@@ -39,8 +40,12 @@ def _trailing(name: str) -> tuple[int, ...]:
     return ARGUMENTS[name][1]
 
 
-def _as_array(function: str, name: str, value) -> np.ndarray:
-    """``value`` as a float array with the trailing shape ``name`` has, or a ValueError."""
+def as_array(function: str, name: str, value, table=ARGUMENTS) -> np.ndarray:
+    """``value`` as a float array with the trailing shape ``name`` has, or a ValueError.
+
+    ``table``: argument name → (components, trailing shape, noun, layout) as in the generated
+    ``ARGUMENTS``, which serves the names ``table`` lacks (``quatlearn.motion`` passes its own);
+    a name may carry an index or a time, ``omega[2]``, ``omega(0.5)`` (see ``_validate.kind``)."""
     if not (isinstance(value, np.ndarray) and value.dtype in _FLOATS):
         try:
             value = np.asarray(value)
@@ -50,9 +55,10 @@ def _as_array(function: str, name: str, value) -> np.ndarray:
             raise ValueError(f"{function}(): {name} must hold real numbers; got dtype {value.dtype}")
         if value.dtype not in _FLOATS:
             value = value.astype(np.float64)
-    trailing = _trailing(name)
+    row = kind(name, table)
+    trailing = row[1]
     if trailing and value.shape[-len(trailing):] != trailing:
-        raise ValueError(f"{function}(): {name} must have shape {ARGUMENTS[name][3]}; got {value.shape}")
+        raise ValueError(f"{function}(): {name} must have shape {row[3]}; got {value.shape}")
     return value
 
 
@@ -63,7 +69,7 @@ def prepare(function: str, kernel: str, arguments: tuple, names: tuple[str, ...]
     otherwise than the kernel does (``q0`` for ``normalize``'s ``q``); same shapes.
     """
     signature = names or SIGNATURES[kernel][0]
-    arrays = [_as_array(function, name, value) for name, value in zip(signature, arguments)]
+    arrays = [as_array(function, name, value) for name, value in zip(signature, arguments)]
     leading = [a.shape[: a.ndim - len(_trailing(name))] for name, a in zip(signature, arrays)]
     shape = leading[0]
     if any(other != shape for other in leading[1:]):
@@ -77,9 +83,10 @@ def prepare(function: str, kernel: str, arguments: tuple, names: tuple[str, ...]
     return arrays, shape, arrays[0].dtype
 
 
-def output(function: str, kernel: str, shape: tuple[int, ...], dtype: np.dtype, out):
-    """Allocate ``out`` or check the caller's: shape, dtype and writability."""
-    expected = shape + SIGNATURES[kernel][1]
+def output(function: str, kernel: str | None, shape: tuple[int, ...], dtype: np.dtype, out):
+    """Allocate ``out`` or check the caller's: shape, dtype and writability. The shape is
+    ``shape`` plus ``kernel``'s output shape (``kernel=None``: ``shape`` is the whole shape)."""
+    expected = shape + (SIGNATURES[kernel][1] if kernel else ())
     if out is None:
         return np.empty(expected, dtype)
     if not isinstance(out, np.ndarray) or out.shape != expected or out.dtype != dtype:
@@ -179,13 +186,15 @@ def _first(bad: np.ndarray) -> str:
     return ", ".join(str(int(i)) for i in np.argwhere(bad)[0])
 
 
-def check_finite(function: str, **arrays) -> None:
-    """A ValueError naming the first argument and index holding inf or NaN (arrays in order)."""
+def check_finite(function: str, table=ARGUMENTS, **arrays) -> None:
+    """A ValueError naming the first argument and index holding inf or NaN (arrays in order;
+    ``table`` as for :func:`as_array`)."""
     for name, array in arrays.items():
         array = np.asarray(array)
         if array.dtype.kind != "f" or np.all(np.isfinite(array)):
             continue
-        trailing = len(_trailing(name)) if name in ARGUMENTS else 0
+        row = kind(name, table)
+        trailing = len(row[1]) if row else 0
         bad = ~np.isfinite(array)
         if trailing:
             bad = bad.any(axis=tuple(range(-trailing, 0)))

@@ -35,13 +35,12 @@ from functools import lru_cache
 import numpy as np
 
 from . import _backend, _dask
+from ._batched import as_array, check_finite, output
 from ._motion_scalar import ARGUMENTS, FRAMES, GIMBAL_LOCK_COS, METHODS
-from ._validate import kind, require_choice
+from ._validate import require_choice
 
 __all__ = ["exp", "log", "from_rotvec", "to_rotvec", "integrate", "angular_velocity",
            "rpy_rates_to_omega", "omega_to_rpy_rates", "METHODS", "FRAMES", "GIMBAL_LOCK_COS"]
-
-_FLOATS = (np.dtype(np.float64), np.dtype(np.float32))
 
 
 @lru_cache(maxsize=1)
@@ -59,28 +58,15 @@ def _scans():
 
 
 # -- argument checks -------------------------------------------------------------------------------
-# The rules and messages of quatlearn._batched (prepare, check_finite, output) for motion's
-# argument names: those look names up in the quaternion API's generated table, which lacks q2,
-# r, rpy, rates and dt and whose omega is slerp's angle, so until they take a table this adapter
-# applies them with the kinds of quatlearn._motion_scalar.ARGUMENTS (the scalar layer's too).
+# quatlearn._batched's rules and messages, with the argument table of quatlearn._motion_scalar
+# (the quaternion API's generated table lacks q2, r, rpy, rates and dt, and its omega is slerp's
+# angle).
 
 
 def _array(function: str, name: str, value) -> np.ndarray:
     """``value`` as a float32 or float64 array with ``name``'s trailing shape, finite."""
-    _, trailing, _, layout = kind(name, ARGUMENTS)
-    try:
-        array = np.asarray(value)
-    except (TypeError, ValueError) as error:  # ragged nested sequences
-        raise ValueError(f"{function}(): {name} must be an array of numbers; {error}") from None
-    if array.dtype.kind not in "fiu":
-        raise ValueError(f"{function}(): {name} must hold real numbers; got dtype {array.dtype}")
-    if array.dtype not in _FLOATS:
-        array = array.astype(np.float64)
-    if trailing and array.shape[-len(trailing):] != trailing:
-        raise ValueError(f"{function}(): {name} must have shape {layout}; got {array.shape}")
-    bad = ~np.isfinite(array)
-    if bad.any():
-        _raise_at(function, name, array, bad.any(axis=-1) if trailing else bad, "must be finite (no inf or NaN)")
+    array = as_array(function, name, value, ARGUMENTS)
+    check_finite(function, ARGUMENTS, **{name: array})
     return array
 
 
@@ -109,15 +95,10 @@ def _dtype(*arrays) -> np.dtype:
 
 
 def _store(function: str, result: np.ndarray, out, dtype) -> np.ndarray:
-    """``result`` as ``dtype``, or written into the caller's ``out`` (checked as _batched.output)."""
+    """``result`` as ``dtype``, or written into the caller's ``out`` (checked by _batched.output)."""
     if out is None:
         return result.astype(dtype, copy=False)
-    if not isinstance(out, np.ndarray) or out.shape != result.shape or out.dtype != dtype:
-        got = f"{out.shape} {out.dtype}" if isinstance(out, np.ndarray) else type(out).__name__
-        raise ValueError(f"{function}(): out must be an ndarray of shape {result.shape} and dtype {dtype}; "
-                         f"got {got}")
-    if not out.flags.writeable:
-        raise ValueError(f"{function}(): out must be writeable")
+    out = output(function, None, result.shape, dtype, out)
     out[...] = result
     return out
 
