@@ -52,7 +52,6 @@ from __future__ import annotations
 import argparse
 import json
 import math
-import re
 import subprocess
 import sys
 import time
@@ -67,10 +66,14 @@ import mpmath
 import numpy as np
 
 HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE))
+
+from sections import Section  # noqa: E402
+
 RESULTS = HERE / "RESULTS.md"
 BOUNDS = HERE / "accuracy_bounds.json"
 BEGIN, END = "<!-- accuracy:begin -->", "<!-- accuracy:end -->"
-_SECTION = re.compile(re.escape(BEGIN) + r".*?" + re.escape(END) + r"\n?", re.S)
+SECTION = Section(BEGIN, END)
 
 DIGITS = 50
 FULL_N, QUICK_N, TEST_N = 1000, 150, 100
@@ -1190,19 +1193,12 @@ def render(results: dict, n: int, command: str, elapsed: float, commit: str) -> 
 def existing_section(path: Path = RESULTS) -> str:
     """The Accuracy section now in ``path``, markers included ("" if none): for ``run.py``,
     which rewrites the whole file, to keep it."""
-    text = path.read_text() if path.exists() else ""
-    found = _SECTION.search(text)
-    return found.group(0) if found else ""
+    return SECTION.existing(path)
 
 
 def write_section(section: str, path: Path = RESULTS) -> None:
-    """Replace the text between the markers in ``path`` (append the section if absent)."""
-    text = path.read_text() if path.exists() else ""
-    if _SECTION.search(text):
-        text = _SECTION.sub(lambda _: section, text, count=1)
-    else:
-        text = text.rstrip("\n") + ("\n\n" if text else "") + section
-    path.write_text(text)
+    """Replace the Accuracy section in ``path`` (append it if absent)."""
+    SECTION.write(section, path)
 
 
 # --- bounds -----------------------------------------------------------------------------

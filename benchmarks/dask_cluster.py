@@ -43,9 +43,10 @@ HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 
 import machine  # noqa: E402
+from sections import Section  # noqa: E402
 RESULTS = HERE / "RESULTS.md"
 BEGIN, END = "<!-- dask:begin -->", "<!-- dask:end -->"
-_SECTION = re.compile(re.escape(BEGIN) + r".*?" + re.escape(END) + r"\n?", re.S)
+SECTION = Section(BEGIN, END)
 _DATA = re.compile(r"<!-- dask-data (\{.*?\}) -->", re.S)
 LAYOUTS = ((1, 2), (2, 1))  # (workers, threads per worker)
 SWEEP_CHUNKS = (1_000, 3_000, 10_000, 30_000, 100_000, 300_000, 1_000_000)
@@ -245,10 +246,9 @@ def render(results: dict, command: str) -> str:
 
 
 def existing_section(path: Path = RESULTS) -> str:
-    """The Dask section now in ``path``, markers included ("" if none): for ``run.py``."""
-    text = path.read_text() if path.exists() else ""
-    found = _SECTION.search(text)
-    return found.group(0) if found else ""
+    """The Dask section now in ``path``, markers included ("" if none): for ``run.py``,
+    which rewrites the whole file, to keep it."""
+    return SECTION.existing(path)
 
 
 def stored_results(path: Path = RESULTS) -> dict | None:
@@ -258,13 +258,8 @@ def stored_results(path: Path = RESULTS) -> dict | None:
 
 
 def write_section(section: str, path: Path = RESULTS) -> None:
-    """Replace the text between the markers in ``path`` (append the section if absent)."""
-    text = path.read_text() if path.exists() else ""
-    if _SECTION.search(text):
-        text = _SECTION.sub(lambda _: section, text, count=1)
-    else:
-        text = text.rstrip("\n") + ("\n\n" if text else "") + section
-    path.write_text(text)
+    """Replace the Dask section in ``path`` (append it if absent)."""
+    SECTION.write(section, path)
 
 
 def parse_args(argv: list[str]) -> argparse.Namespace:
