@@ -36,12 +36,14 @@ def call(target: str, namespace, kernel: Kernel, points: list[np.ndarray]) -> np
     """Run ``kernel`` as generated for ``target`` (``namespace``: module or dict of its names)."""
     lookup = namespace if isinstance(namespace, dict) else vars(namespace)
     n = len(points[0])
-    if target == "numpy":
-        return np.asarray(lookup[kernel.name](*points, _output(kernel, n)))
+    if target == "numpy":  # as quatlearn._batched calls it: both sides of a branch are
+        with np.errstate(over="ignore", under="ignore"):  # evaluated, the range test's too
+            return np.asarray(lookup[kernel.name](*points, _output(kernel, n)))
     if target == "numba":  # flat C-contiguous rows
         out = _output(kernel, n)
         flat = [np.ascontiguousarray(p).reshape(-1) for p in points]
-        lookup[kernel.name](*flat, out.reshape(-1))
+        with np.errstate(over="ignore", under="ignore"):  # uncompiled: NumPy scalars warn
+            lookup[kernel.name](*flat, out.reshape(-1))
         return out
     if target != "python":
         raise ValueError(f"call(): target must be python, numpy or numba; got {target!r}")

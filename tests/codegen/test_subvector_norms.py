@@ -120,10 +120,14 @@ def test_batched_targets_angle_and_axis(rows):
     q = np.array(rows)
     moving = np.ascontiguousarray(q[np.any(q[:, 1:] != 0, axis=1)])
     numpy_angle, numpy_axis = np.empty(len(q)), np.empty((len(moving), 3))
-    batched_numpy.rotation_angle(q, numpy_angle)
-    batched_numpy.rotation_axis(moving, numpy_axis)
-    uncompiled = np.empty(len(q))  # (its axis loop divides by zero on Python floats, where
-    batched_numba.rotation_angle(q.reshape(-1), uncompiled)  # compiled numba gets inf)
+    uncompiled = np.empty(len(q))
+    # as quatlearn._batched calls the kernels: the NumPy target evaluates both sides of the
+    # range test (one overflows where the other is taken), uncompiled Numba on NumPy scalars
+    with np.errstate(over="ignore", under="ignore"):
+        batched_numpy.rotation_angle(q, numpy_angle)
+        batched_numpy.rotation_axis(moving, numpy_axis)
+        # (its axis loop divides by zero on Python floats, where compiled numba gets inf)
+        batched_numba.rotation_angle(q.reshape(-1), uncompiled)
     results = [(numpy_angle, numpy_axis), (uncompiled, ())]
     for parallel in (False, True):
         angle, axis = np.empty(len(q)), np.empty((len(moving), 3))
