@@ -12,7 +12,11 @@ With ``QUATLEARN_NO_SKIPS=1`` (``.ci/run`` sets it, after installing everything 
 needs, OS packages included) a skipped test fails: in CI a skip is a missing dependency.
 """
 
+import ctypes
 import os
+import shutil
+import subprocess
+from pathlib import Path
 
 import pytest
 from hypothesis import settings
@@ -30,3 +34,24 @@ def pytest_runtest_makereport(item, call):
     if report.skipped and not hasattr(report, "wasxfail") and os.environ.get("QUATLEARN_NO_SKIPS") == "1":
         reason = report.longrepr[2] if isinstance(report.longrepr, tuple) else str(report.longrepr)
         report.outcome, report.longrepr = "failed", f"skipped where nothing may be: {reason}"
+
+
+@pytest.fixture(scope="session")
+def c_library(tmp_path_factory):
+    """``build(name, source)``: ``source`` (C99 that includes ``quatlearn.h``) compiled with
+    warnings as errors into a shared library, loaded with ctypes; skips without a compiler."""
+    compiler = shutil.which("cc") or shutil.which("gcc") or shutil.which("clang")
+    if compiler is None:
+        pytest.skip("no C compiler on this machine (cc, gcc or clang)")
+    generated = Path(__file__).resolve().parent.parent / "quatlearn" / "_generated"
+
+    def build(name: str, source: str) -> ctypes.CDLL:
+        directory = tmp_path_factory.mktemp(name)
+        (directory / f"{name}.c").write_text(source, encoding="utf-8")
+        library = directory / f"lib{name}.so"
+        subprocess.run([compiler, "-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic", "-O2",
+                        "-shared", "-fPIC", f"-I{generated}", str(directory / f"{name}.c"),
+                        "-o", str(library), "-lm"], check=True, capture_output=True, text=True)
+        return ctypes.CDLL(str(library))
+
+    return build

@@ -9,8 +9,6 @@ Agreement: |a − b| ≤ 1e-12 (1 + |b|) at the same seeded random points.
 from __future__ import annotations
 
 import ctypes
-import shutil
-import subprocess
 
 import numpy as np
 import pytest
@@ -19,7 +17,6 @@ import sympy as sp
 from quatlearn import _backend
 from quatlearn._generated import batched_numba, batched_numpy
 from quatlearn._generated import scalar as generated_scalar
-from quatlearn.codegen import GENERATED
 from quatlearn.codegen._kernel import kernels
 from quatlearn.codegen.c99 import PUBLIC_AS_IS
 from quatlearn.codegen.evaluate import call
@@ -72,18 +69,8 @@ def assert_agree(actual, expected):
 
 
 @pytest.fixture(scope="module")
-def c_library(tmp_path_factory):
-    compiler = shutil.which("cc") or shutil.which("gcc") or shutil.which("clang")
-    if compiler is None:
-        pytest.skip("no C compiler on this machine (cc, gcc or clang)")
-    directory = tmp_path_factory.mktemp("c")
-    source = directory / "exports.c"
-    source.write_text(_exports(), encoding="utf-8")
-    library = directory / "libquatlearn_test.so"
-    command = [compiler, "-std=c99", "-Wall", "-Werror", "-Wextra", "-pedantic", "-O2", "-shared",
-               "-fPIC", f"-I{GENERATED}", str(source), "-o", str(library), "-lm"]
-    subprocess.run(command, check=True, capture_output=True, text=True)
-    return ctypes.CDLL(str(library))
+def c_exports(c_library):
+    return c_library("quatlearn_test", _exports())
 
 
 def _c_name(kernel) -> str:
@@ -173,7 +160,7 @@ def test_target_matches_derivation(name, target, request):
         parallel(*(p.reshape(-1) for p in points), out.reshape(-1))
         assert_agree(out, expected)
     else:
-        actual = _call_c(request.getfixturevalue("c_library"), kernel, points)
+        actual = _call_c(request.getfixturevalue("c_exports"), kernel, points)
     assert_agree(actual, expected)
 
 
@@ -181,7 +168,7 @@ def _double_pointer(array):
     return array.ctypes.data_as(ctypes.POINTER(ctypes.c_double))
 
 
-def test_c_control_flow_matches_scalar_api(c_library):
+def test_c_control_flow_matches_scalar_api(c_exports):
     from quatlearn import scalar
 
     rng = np.random.default_rng(7)
@@ -189,18 +176,18 @@ def test_c_control_flow_matches_scalar_api(c_library):
               np.array([np.cos(np.pi / 4), 0, np.sin(np.pi / 4), 0]),
               np.array([np.cos(np.pi / 4), 0, -np.sin(np.pi / 4), 0])]:
         out = np.empty(4)
-        assert c_library.export_public_from_matrix(_double_pointer(np.array(scalar.to_matrix(tuple(q))).ravel()), _double_pointer(out)) == 0
+        assert c_exports.export_public_from_matrix(_double_pointer(np.array(scalar.to_matrix(tuple(q))).ravel()), _double_pointer(out)) == 0
         np.testing.assert_allclose(out, scalar.from_matrix(scalar.to_matrix(tuple(q))), atol=1e-12)
         rpy = np.empty(3)
-        c_library.export_public_to_rpy(_double_pointer(q), _double_pointer(rpy))
+        c_exports.export_public_to_rpy(_double_pointer(q), _double_pointer(rpy))
         np.testing.assert_allclose(rpy, scalar.to_rpy(tuple(q)), atol=1e-12)
-        c_library.export_public_canonical(_double_pointer(-q), _double_pointer(out))
+        c_exports.export_public_canonical(_double_pointer(-q), _double_pointer(out))
         np.testing.assert_allclose(out, scalar.canonical(tuple(-q)))
     zero, out = np.zeros(4), np.full(4, 7.0)
-    assert c_library.export_public_inverse(_double_pointer(zero), _double_pointer(out)) == 1
-    assert c_library.export_public_normalize(_double_pointer(zero), _double_pointer(out)) == 1
+    assert c_exports.export_public_inverse(_double_pointer(zero), _double_pointer(out)) == 1
+    assert c_exports.export_public_normalize(_double_pointer(zero), _double_pointer(out)) == 1
     assert np.all(out == 7.0), "a failed call leaves out untouched"
-    assert c_library.export_public_inverse(_double_pointer(np.array([2.0, 0, 0, 0])), _double_pointer(out)) == 0
+    assert c_exports.export_public_inverse(_double_pointer(np.array([2.0, 0, 0, 0])), _double_pointer(out)) == 0
     np.testing.assert_allclose(out, [0.5, 0, 0, 0])
     reflection = np.diag([1.0, 1.0, -1.0]).ravel()
-    assert c_library.export_public_from_matrix(_double_pointer(reflection), _double_pointer(out)) == 1
+    assert c_exports.export_public_from_matrix(_double_pointer(reflection), _double_pointer(out)) == 1

@@ -11,8 +11,6 @@ from __future__ import annotations
 
 import ctypes
 import math
-import shutil
-import subprocess
 
 import mpmath
 import numpy as np
@@ -76,20 +74,11 @@ def _assert_axis(actual, q):
 
 
 @pytest.fixture(scope="module")
-def c_angle(tmp_path_factory):
+def c_angle(c_library):
     """``ql__rotation_angle`` and ``ql__rotation_axis`` of the header, through ctypes."""
-    compiler = shutil.which("cc") or shutil.which("gcc") or shutil.which("clang")
-    if compiler is None:
-        pytest.skip("no C compiler on this machine (cc, gcc or clang)")
-    directory = tmp_path_factory.mktemp("subnorm")
-    source = directory / "angle.c"
-    source.write_text('#include "quatlearn.h"\n'
-                      "double angle(const double *q) { return ql__rotation_angle(q); }\n"
-                      "void axis(const double *q, double *out) { ql__rotation_axis(q, out); }\n")
-    library = directory / "libangle.so"
-    subprocess.run([compiler, "-std=c99", "-O2", "-shared", "-fPIC", f"-I{GENERATED}", str(source),
-                    "-o", str(library), "-lm"], check=True, capture_output=True, text=True)
-    loaded = ctypes.CDLL(str(library))
+    loaded = c_library("subnorm", '#include "quatlearn.h"\n'
+                       "double angle(const double *q) { return ql__rotation_angle(q); }\n"
+                       "void axis(const double *q, double *out) { ql__rotation_axis(q, out); }\n")
     loaded.angle.restype = ctypes.c_double
     pointer = ctypes.POINTER(ctypes.c_double)
 

@@ -3,13 +3,10 @@
 from __future__ import annotations
 
 import ctypes
-import shutil
-import subprocess
 
 import numpy as np
 import pytest
 
-from quatlearn.codegen import GENERATED
 
 #: public functions of quatlearn.h: (parameters, return type); arrays are double pointers
 C_FUNCTIONS = {
@@ -59,15 +56,5 @@ def _exports() -> str:
 
 
 @pytest.fixture(scope="session")
-def c_header(tmp_path_factory) -> CHeader:
-    compiler = shutil.which("cc") or shutil.which("gcc") or shutil.which("clang")
-    if compiler is None:
-        pytest.skip("no C compiler on this machine (cc, gcc or clang)")
-    directory = tmp_path_factory.mktemp("c_header")
-    source = directory / "exports.c"
-    source.write_text(_exports(), encoding="utf-8")
-    library = directory / "libquatlearn_numeric_test.so"
-    subprocess.run([compiler, "-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic", "-O2", "-shared",
-                    "-fPIC", f"-I{GENERATED}", str(source), "-o", str(library), "-lm"],
-                   check=True, capture_output=True, text=True)
-    return CHeader(ctypes.CDLL(str(library)))
+def c_header(c_library) -> CHeader:
+    return CHeader(c_library("quatlearn_numeric_test", _exports()))
