@@ -588,25 +588,99 @@ def private_folders(scratch: str, uid: int, hide: list[str] = (), folders=WORLD_
     return True
 
 
+#: how a folder is opened by the sweep: never through a link, never as a controlling tty
+_FOLDER_FLAGS = os.O_RDONLY | getattr(os, "O_DIRECTORY", 0) | getattr(os, "O_NOFOLLOW", 0) | getattr(os, "O_NOCTTY", 0)
+
+
+def _enterable(info: os.stat_result, uid: int) -> bool:
+    """Whether ``uid`` (with its own gid and no groups, as the child runs) could have entered
+    a folder with ``info``: it owns it, or the folder lets others (or its group) search it.
+    Below a folder it could not enter it can have left nothing."""
+    mode = info.st_mode
+    return (info.st_uid == uid or bool(mode & stat.S_IXOTH)
+            or (info.st_gid == uid and bool(mode & stat.S_IXGRP)))
+
+
+def _same(a: os.stat_result, b: os.stat_result) -> bool:
+    return (a.st_dev, a.st_ino) == (b.st_dev, b.st_ino)
+
+
 def remove_files_of_uid(uid: int, folders=WORLD_WRITABLE) -> int:
-    """Remove every file, link and (emptied) folder owned by ``uid`` in ``folders``, walking
-    them without following links; return how many were removed. Run it once no process of
-    ``uid`` is left (nothing can then swap a folder for a link under the walk)."""
+    """Remove every file, link and (emptied) folder owned by ``uid`` in ``folders``; return how
+    many were removed. Run it once no process of ``uid`` is left, so nothing it owns changes
+    under the walk.
+
+    The walk never follows a link, stays on each folder's file system, and enters only the
+    folders ``uid`` could have entered (:func:`_enterable`), so a large ``/tmp`` full of other
+    users' private folders costs little. It is a loop, not a recursion, and holds one folder
+    open at a time (it climbs back through ``..``, checking it reaches the folder it left), so
+    a tree nested thousands deep is removed too."""
+    return sum(_sweep_folder(top, uid) for top in folders)
+
+
+def _sweep_folder(folder: str, uid: int) -> int:
+    """:func:`remove_files_of_uid` for one folder (none if it is a link or missing)."""
+    try:
+        fd = os.open(folder, _FOLDER_FLAGS)
+    except OSError:
+        return 0
     removed = 0
-    for top in folders:
-        if not os.path.isdir(top) or os.path.islink(top):
-            continue
-        for _, dirs, names, fd in os.fwalk(top, topdown=False, follow_symlinks=False):
-            for name in names + dirs:
+    try:
+        top = os.fstat(fd)
+        stack = [(top, "", os.listdir(fd))]  # (a folder, its name in its parent, names left)
+        while stack:
+            names = stack[-1][2]
+            if names:
+                name = names.pop()
                 try:
                     info = os.stat(name, dir_fd=fd, follow_symlinks=False)
-                    if info.st_uid != uid:
-                        continue
-                    if stat.S_ISDIR(info.st_mode):
-                        os.rmdir(name, dir_fd=fd)
-                    else:
-                        os.unlink(name, dir_fd=fd)
-                    removed += 1
                 except OSError:
                     continue
+                if not stat.S_ISDIR(info.st_mode):
+                    if info.st_uid == uid:
+                        removed += _removed(os.unlink, name, fd)
+                elif info.st_dev == top.st_dev and _enterable(info, uid):
+                    entered = _enter(fd, name, info)
+                    if entered is not None:
+                        os.close(fd)
+                        fd, entries = entered
+                        stack.append((info, name, entries))
+                continue
+            done, name, _ = stack.pop()
+            if not stack:
+                break
+            parent = os.open("..", _FOLDER_FLAGS, dir_fd=fd)
+            os.close(fd)
+            fd = parent
+            if not _same(os.fstat(fd), stack[-1][0]):  # moved under the walk: stop here
+                break
+            if done.st_uid == uid:
+                removed += _removed(os.rmdir, name, fd)
+    finally:
+        os.close(fd)
     return removed
+
+
+def _enter(fd: int, name: str, info: os.stat_result) -> tuple[int, list[str]] | None:
+    """The open sub-folder ``name`` of folder ``fd`` and its entries, if it is still the
+    folder ``info`` describes and can be listed; else None."""
+    try:
+        child = os.open(name, _FOLDER_FLAGS, dir_fd=fd)
+    except OSError:
+        return None
+    try:
+        if _same(os.fstat(child), info):
+            return child, os.listdir(child)
+    except OSError:
+        pass
+    os.close(child)
+    return None
+
+
+def _removed(remove, name: str, fd: int) -> int:
+    """1 once ``remove(name)`` relative to folder ``fd`` succeeded, 0 where it could not."""
+    try:
+        remove(name, dir_fd=fd)
+    except OSError:
+        return 0
+    return 1

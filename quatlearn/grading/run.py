@@ -266,7 +266,9 @@ def needed_paths() -> list[str]:
 def _sweep_uid(uid: int, folders=_sandbox.WORLD_WRITABLE) -> None:
     """After a run: kill every process of the slot's uid (leased as free, so they are the
     submission's), then remove every file it owns in ``folders``, the world-writable folders
-    the child had no private tmpfs for (0.3 s for a /tmp of 27,000 entries)."""
+    the child had no private tmpfs for, entering only folders the uid could have entered
+    (0.4 ms for 100,000 files in 100 private folders, which a walk of everything took 0.34 s
+    for)."""
     for _ in range(100):
         left = _sandbox.processes_of_uid(uid)
         if not left:

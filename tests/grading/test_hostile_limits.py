@@ -264,6 +264,64 @@ def test_the_sweep_removes_what_the_uid_owns_without_following_links(tmp_path):
         shutil.rmtree(top)
 
 
+def _nested(top: Path, depth: int, uid: int) -> None:
+    """Folders ``top/d/d/…`` ``depth`` deep, each with a file, all owned by ``uid``: deeper than
+    a path can name and than a recursive walk can go (made through folder descriptors)."""
+    fd = os.open(top, os.O_RDONLY | os.O_DIRECTORY)
+    try:
+        for _ in range(depth):
+            os.mkdir("d", dir_fd=fd)
+            os.chown("d", uid, uid, dir_fd=fd, follow_symlinks=False)
+            handle = os.open("f", os.O_WRONLY | os.O_CREAT, 0o600, dir_fd=fd)
+            os.close(handle)
+            os.chown("f", uid, uid, dir_fd=fd, follow_symlinks=False)
+            child = os.open("d", os.O_RDONLY | os.O_DIRECTORY, dir_fd=fd)
+            os.close(fd)
+            fd = child
+    finally:
+        os.close(fd)
+
+
+@full_sandbox
+def test_the_sweep_removes_a_tree_nested_thousands_deep():
+    uid = _free_uids(1)[0]
+    top = Path(tempfile.mkdtemp(prefix="quatlearn-sweep-test-"))
+    try:
+        _nested(top, 3000, uid)  # 6000 entries; its paths run to 6000 characters
+        assert _sandbox.remove_files_of_uid(uid, [str(top)]) == 6000
+        assert list(top.iterdir()) == []
+    finally:
+        shutil.rmtree(top, ignore_errors=True)
+
+
+@full_sandbox
+def test_the_sweep_enters_only_folders_the_uid_could_enter():
+    """Below a folder of another user that others cannot search the uid can have left nothing,
+    so the sweep does not look there (a big /tmp of private folders costs little); a folder
+    the uid owns is entered whatever its mode, and one others may search is entered too."""
+    uid = _free_uids(1)[0]
+    top = Path(tempfile.mkdtemp(prefix="quatlearn-sweep-test-"))
+    try:
+        layout = {"private": 0o700, "searchable": 0o711, "group-only": 0o750, "own-locked": 0o000}
+        for name, mode in layout.items():
+            folder = top / name
+            folder.mkdir()
+            (folder / "f").write_text("x")
+            os.lchown(folder / "f", uid, uid)
+            if name == "own-locked":
+                os.lchown(folder, uid, uid)
+            if name == "group-only":  # the uid's own gid (the child has no other group) may search
+                os.lchown(folder, 0, uid)
+            folder.chmod(mode)
+        # removed: the files in searchable, group-only and own-locked, and own-locked itself
+        assert _sandbox.remove_files_of_uid(uid, [str(top)]) == 4
+        assert sorted(p.name for p in top.iterdir()) == ["group-only", "private", "searchable"]
+        assert (top / "private" / "f").exists()  # never looked at
+        assert not (top / "searchable" / "f").exists() and not (top / "group-only" / "f").exists()
+    finally:
+        shutil.rmtree(top, ignore_errors=True)
+
+
 # -- classmates, results, caches -------------------------------------------------------------
 
 
