@@ -54,6 +54,7 @@ __all__ = [
     "processes_of_uid",
     "release_slot",
     "remove_files_of_uid",
+    "remove_tree",
     "slot_uid",
     "uid_in_use",
     "uid_range",
@@ -608,18 +609,34 @@ def _same(a: os.stat_result, b: os.stat_result) -> bool:
 def remove_files_of_uid(uid: int, folders=WORLD_WRITABLE) -> int:
     """Remove every file, link and (emptied) folder owned by ``uid`` in ``folders``; return how
     many were removed. Run it once no process of ``uid`` is left, so nothing it owns changes
-    under the walk.
+    under the walk. Only folders ``uid`` could have entered are looked into
+    (:func:`_enterable`), so a large ``/tmp`` full of other users' private folders costs little."""
+    def owned(info):
+        return info.st_uid == uid
 
-    The walk never follows a link, stays on each folder's file system, and enters only the
-    folders ``uid`` could have entered (:func:`_enterable`), so a large ``/tmp`` full of other
-    users' private folders costs little. It is a loop, not a recursion, and holds one folder
-    open at a time (it climbs back through ``..``, checking it reaches the folder it left), so
-    a tree nested thousands deep is removed too."""
-    return sum(_sweep_folder(top, uid) for top in folders)
+    return sum(_sweep(top, owned, lambda info: _enterable(info, uid)) for top in folders)
 
 
-def _sweep_folder(folder: str, uid: int) -> int:
-    """:func:`remove_files_of_uid` for one folder (none if it is a link or missing)."""
+def remove_tree(folder: str) -> None:
+    """Remove ``folder`` and everything in it, however deep (``shutil.rmtree`` recurses and
+    stops with RecursionError about a thousand folders down); errors are ignored."""
+    def everything(info):
+        return True
+
+    _sweep(folder, everything, everything)
+    try:
+        os.rmdir(folder)
+    except OSError:
+        pass
+
+
+def _sweep(folder: str, remove, enter) -> int:
+    """Remove what ``remove(stat)`` selects below ``folder``, looking into the sub-folders
+    ``enter(stat)`` selects; return how many entries were removed (none if ``folder`` is a
+    link or missing). The walk never follows a link and stays on ``folder``'s file system.
+    It is a loop, not a recursion, and holds one folder open at a time (it climbs back
+    through ``..``, checking it reaches the folder it left), so a tree nested thousands deep
+    is removed too."""
     try:
         fd = os.open(folder, _FOLDER_FLAGS)
     except OSError:
@@ -637,9 +654,9 @@ def _sweep_folder(folder: str, uid: int) -> int:
                 except OSError:
                     continue
                 if not stat.S_ISDIR(info.st_mode):
-                    if info.st_uid == uid:
+                    if remove(info):
                         removed += _removed(os.unlink, name, fd)
-                elif info.st_dev == top.st_dev and _enterable(info, uid):
+                elif info.st_dev == top.st_dev and enter(info):
                     entered = _enter(fd, name, info)
                     if entered is not None:
                         os.close(fd)
@@ -654,8 +671,10 @@ def _sweep_folder(folder: str, uid: int) -> int:
             fd = parent
             if not _same(os.fstat(fd), stack[-1][0]):  # moved under the walk: stop here
                 break
-            if done.st_uid == uid:
+            if remove(done):
                 removed += _removed(os.rmdir, name, fd)
+    except OSError:  # the folder cannot be listed, or its parent reopened: stop there
+        pass
     finally:
         os.close(fd)
     return removed

@@ -22,7 +22,6 @@ from __future__ import annotations
 import json
 import os
 import queue
-import shutil
 import sys
 import tempfile
 import threading
@@ -189,8 +188,8 @@ def run_submission(
                 break
             first = next_first
     finally:
-        shutil.rmtree(scratch, ignore_errors=True)
-        shutil.rmtree(private, ignore_errors=True)
+        _sandbox.remove_tree(scratch)  # the submission may have nested folders thousands deep
+        _sandbox.remove_tree(private)
         if uid is not None:
             _sweep_uid(uid, [f for f in _sandbox.WORLD_WRITABLE if f not in own_folders])
         _sandbox.remove_cgroup(cgroups)

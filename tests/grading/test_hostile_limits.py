@@ -388,6 +388,23 @@ def test_without_a_mount_namespace_the_files_are_removed_after_the_run(monkeypat
             assert not [name for name in os.listdir(top) if name.startswith(mark)], top
 
 
+@full_sandbox
+@pytest.mark.parametrize("mount", [True, False], ids=["namespace", "no-namespace"])
+def test_folders_nested_thousands_deep_are_removed(monkeypatch, mount):
+    """Without a mount namespace the child's working folder and /tmp are the grader's own:
+    a recursive clean-up would stop grading with RecursionError there."""
+    if not mount:
+        monkeypatch.setattr(_sandbox, "can_mount", lambda: False)
+    mark = f"quatlearn-deep-{uuid.uuid4().hex[:8]}"
+    outcome, reply = _probe("limits_deep_folders.py", fill={"MARK": mark}, limits=Limits(timeout=30))
+    *made, scratch = reply.results[0].value
+    assert made == [True, True, True], reply.results[0].error
+    for top in _sandbox.WORLD_WRITABLE:
+        if os.path.isdir(top):
+            assert not [name for name in os.listdir(top) if name.startswith(mark)], top
+    assert not os.path.exists(scratch)  # the working folder, its nest with it
+
+
 def test_a_private_tmpfs_never_covers_what_the_child_loads_from(tmp_path):
     """An interpreter or quatlearn under /tmp (a venv made there, a clone in /tmp) must stay
     reachable: that folder is swept after the run instead of being covered."""
