@@ -17,6 +17,7 @@ import warnings
 from numbers import Real
 
 from ._generated.motion import motion as _kernels
+from ._log_norm import NEAR_UNIT, log_norm_near_unit
 from ._validate import kind, require, require_choice
 
 __all__ = ["exp", "log", "from_rotvec", "to_rotvec", "integrate", "angular_velocity",
@@ -107,9 +108,16 @@ def _split_kernel(name: str, q, *extra):
 def log(q) -> tuple[float, float, float, float]:
     """``log q = (ln‖q‖, atan2(s, w)/s · v)`` of a non-zero quaternion; log(−q) ≠ log(q)."""
     q, = _require("log", ("q",), q=q)
-    scaled, exponent = _scaled(q, max(map(abs, q)))
-    # ln‖2^-e q‖ + e ln 2: the scaled norm neither overflows nor underflows
-    return (_kernels.log_norm(scaled) + exponent * math.log(2.0), *_split_kernel("log_vector", q))
+    try:
+        squared = math.fsum(c * c for c in q)
+    except OverflowError:
+        squared = math.inf
+    if NEAR_UNIT[0] <= squared <= NEAR_UNIT[1]:  # ½ log1p(‖q‖² − 1), ‖q‖² − 1 summed exactly
+        real = log_norm_near_unit(*q, math.log1p)
+    else:  # ln‖2^-e q‖ + e ln 2: the scaled norm neither overflows nor underflows
+        scaled, exponent = _scaled(q, max(map(abs, q)))
+        real = _kernels.log_norm(scaled) + exponent * math.log(2.0)
+    return (real, *_split_kernel("log_vector", q))
 
 
 def from_rotvec(r) -> tuple[float, float, float, float]:

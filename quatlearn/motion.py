@@ -36,6 +36,7 @@ import numpy as np
 
 from . import _backend, _dask
 from ._batched import as_array, check_finite, output
+from ._log_norm import NEAR_UNIT, log_norm_near_unit
 from ._motion_scalar import ARGUMENTS, FRAMES, GIMBAL_LOCK_COS, METHODS
 from ._validate import require_choice
 
@@ -169,8 +170,14 @@ def log(q, out=None) -> np.ndarray:
     _, exponent = np.frexp(scale)
     unit_scale = np.ldexp(q, -exponent[..., None])
     result = np.empty(q.shape)
-    # ln‖2^-e q‖ + e ln 2: the norm of the exactly scaled q neither overflows nor underflows
+    # ln‖2^-e q‖ + e ln 2: the norm of the exactly scaled q neither overflows nor underflows;
+    # near the unit sphere ½ log1p(‖q‖² − 1) with ‖q‖² − 1 summed exactly (quatlearn._log_norm)
     result[..., 0] = _numpy().log_norm(unit_scale) + exponent * math.log(2.0)
+    wide = q.astype(np.float64, copy=False)
+    with np.errstate(over="ignore"):  # a huge q's ‖q‖² is inf: not near the unit sphere
+        squared = np.einsum("...i,...i->...", wide, wide)
+    near = (squared >= NEAR_UNIT[0]) & (squared <= NEAR_UNIT[1])
+    result[near, 0] = log_norm_near_unit(*np.moveaxis(wide[near], -1, 0), np.log1p)
     result[..., 1:] = _split_kernel("log_vector", q.astype(np.float64, copy=False))
     return _store("log", result, out, q.dtype)
 

@@ -123,6 +123,41 @@ def test_log_real_part_at_extreme_scales():
         assert np.isclose(motion.log([scale, 0, 0, 0])[0], np.log(scale), rtol=1e-15)
 
 
+def _exact_log_norm(q) -> float:
+    """½ log1p(‖q‖² − 1) with ‖q‖² − 1 an exact fraction (mpmath, 60 digits from there)."""
+    from fractions import Fraction
+
+    import mpmath
+
+    d = sum(Fraction(float(c)) ** 2 for c in q) - 1
+    with mpmath.workdps(60):
+        return float(mpmath.log1p(mpmath.mpf(d.numerator) / d.denominator) / 2)
+
+
+@settings(deadline=None, max_examples=300)
+@given(st.lists(st.floats(-1, 1, allow_nan=False, allow_subnormal=False), min_size=4, max_size=4)
+       .filter(lambda v: sum(c * c for c in v) > 0.01),
+       st.one_of(st.just(0.0), st.floats(-30, -1).map(lambda e: 10.0 ** e), st.floats(-30, -1).map(lambda e: -10.0 ** e)))
+def test_log_real_part_near_the_unit_sphere(components, drift):
+    """ln‖q‖ for a rounded unit quaternion, and one drifted by a relative δ (10⁻³⁰…10⁻¹, an
+    integrator's norm drift): ½ log(‖q‖²) loses every digit of a tiny ln‖q‖; here the error
+    is within 2 ulps of the exact value (mpmath, 60 digits), batched and scalar alike."""
+    from quatlearn import scalar
+
+    q = np.array(components) / math.sqrt(math.fsum(c * c for c in components)) * (1.0 + drift)
+    exact = _exact_log_norm(q)
+    for real in (motion.log(q)[0], motion.log(q[None])[0, 0], scalar.log(q)[0]):
+        assert abs(real - exact) <= 2 * np.spacing(abs(exact)) or real == exact == 0.0, (q.tolist(), real, exact)
+
+
+def test_log_real_part_of_unit_reals_and_axes_is_zero():
+    for q in ([1.0, 0, 0, 0], [-1.0, 0, 0, 0], [0, 0, 0, 1.0], [0.5, 0.5, 0.5, -0.5]):
+        assert motion.log(q)[0] == 0.0
+    # 0.6 and 0.8 are not exact in binary: 0.6² + 0.8² = 1 + 4.44e-17, ln‖q‖ = 2.22e-17
+    assert motion.log([0.6, 0.8, 0, 0])[0] == pytest.approx(_exact_log_norm([0.6, 0.8, 0, 0]), rel=1e-15)
+    assert _exact_log_norm([0.6, 0.8, 0, 0]) == pytest.approx(2.220446049250313e-17, rel=1e-15)
+
+
 def test_exp_log_small_vector_parts():
     for t in (1e-300, 1e-12, 0.01, 0.0657, 0.066):
         q = np.array([0.5, t, -t, 0.5 * t])
