@@ -31,6 +31,7 @@ import numpy as np
 
 from . import _backend, _dask
 from ._generated.signatures import ARGUMENTS, SIGNATURES
+from .errors import BadEntryError
 from ._validate import kind
 
 _FLOATS = (np.dtype(np.float64), np.dtype(np.float32))
@@ -182,13 +183,13 @@ def _raise_for(function: str, signature, arrays, counts, target) -> None:
             raise error
 
 
-def _first(bad: np.ndarray) -> str:
-    return ", ".join(str(int(i)) for i in np.argwhere(bad)[0])
+def _first(bad: np.ndarray) -> tuple[int, ...]:
+    return tuple(int(i) for i in np.argwhere(bad)[0])
 
 
 def check_finite(function: str, table=ARGUMENTS, **arrays) -> None:
-    """A ValueError naming the first argument and index holding inf or NaN (arrays in order;
-    ``table`` as for :func:`as_array`)."""
+    """A :class:`BadEntryError` naming the first argument and index holding inf or NaN
+    (arrays in order; ``table`` as for :func:`as_array`)."""
     for name, array in arrays.items():
         array = np.asarray(array)
         if array.dtype.kind != "f" or np.all(np.isfinite(array)):
@@ -198,22 +199,19 @@ def check_finite(function: str, table=ARGUMENTS, **arrays) -> None:
         bad = ~np.isfinite(array)
         if trailing:
             bad = bad.any(axis=tuple(range(-trailing, 0)))
-        if bad.ndim == 0:
-            raise ValueError(f"{function}(): {name} must be finite (no inf or NaN); got {array.tolist()}")
-        index = _first(bad)
-        raise ValueError(f"{function}(): {name} must be finite (no inf or NaN); "
-                         f"{name}[{index}] is {array[tuple(np.argwhere(bad)[0])].tolist()}")
+        index = _first(bad) if bad.ndim else ()
+        raise BadEntryError(function, name, "must be finite (no inf or NaN)", index, array[index].tolist())
 
 
-def _zero_error(function: str, signature, arrays) -> ValueError | None:
+def _zero_error(function: str, signature, arrays) -> BadEntryError | None:
     """The error for the first argument that is zero where a division needs it non-zero."""
     for name, array in zip(signature, arrays):
         if len(_trailing(name)) == 1:
             zero = np.all(array == 0, axis=-1)
             if zero.ndim == 0 and zero:
-                return ValueError(f"{function}(): {name} must be non-zero; got {array.tolist()}")
+                return BadEntryError(function, name, "must be non-zero", (), array.tolist())
             if zero.ndim and zero.any():
-                return ValueError(f"{function}(): {name} must be non-zero; {name}[{_first(zero)}] is zero")
+                return BadEntryError(function, name, "must be non-zero", _first(zero), "zero")
     return None
 
 

@@ -12,8 +12,13 @@ mixed in and broadcast against it) returns a lazy Dask array — a tuple of them
   a few numbers per row — cheap and always correct, so it is done rather than refused;
 - ``out=`` is refused (ValueError): the result is lazy, store it with ``dask.array.store``
   or ``compute()`` it;
-- shape errors are raised at once; inf, NaN and zeros are found when a chunk is computed,
-  as a ValueError naming the argument and the index *within that chunk*.
+- shape errors are raised at once; inf, NaN, zeros (and motion's time steps ≤ 0) are found
+  when a chunk is computed, as the :class:`~quatlearn.errors.BadEntryError` the NumPy call
+  on the whole array gives: the index counts in the whole argument (``q[1000017]``, not
+  the chunk's ``q[17]``; a NumPy argument broadcast against Dask ones keeps its own
+  index). Where several entries are bad, the first chunk to fail names one of them, not
+  necessarily the first. Any other ValueError from a chunk gets a note (``add_note``)
+  naming the chunk: an index in its message counts within that chunk.
 
 Dask is imported only when an argument already is a Dask array (:func:`found` looks in
 ``sys.modules``), so ``import quatlearn`` and every NumPy call stay free of it. Install
@@ -34,12 +39,15 @@ from __future__ import annotations
 
 import functools
 import inspect
+import itertools
 import math
 import operator
 import sys
 from collections.abc import Callable, Iterable
 
 import numpy as np
+
+from .errors import BadEntryError
 
 
 def found(values: Iterable) -> bool:
@@ -103,11 +111,11 @@ def map_chunks(function: str, compute: Callable, names: tuple[str, ...], argumen
     result = compute(*[np.zeros((0,) + _components(a, core), a.dtype)
                        for a, core in zip(arrays, cores)])
     results = result if isinstance(result, tuple) else (result,)
-    return _blockwise(compute, arrays, cores, results, isinstance(result, tuple))
+    return _blockwise(compute, names, arrays, cores, results, isinstance(result, tuple))
 
 
-def _blockwise(compute: Callable, arrays: list, cores: tuple[int, ...], results: tuple,
-               several: bool):
+def _blockwise(compute: Callable, names: tuple[str, ...], arrays: list, cores: tuple[int, ...],
+               results: tuple, several: bool):
     """The Dask graph: one ``compute`` task per block of the broadcast leading axes.
 
     Leading axes are aligned from the right (NumPy broadcasting) and chunked alike
@@ -117,10 +125,13 @@ def _blockwise(compute: Callable, arrays: list, cores: tuple[int, ...], results:
     passed as they are and Dask fuses the task with the ones before and after it; where
     the result has fewer (``norm``, a tuple) they are contracted, passed as lists without
     Dask's concatenating copy (``concatenate=False``), which :class:`Chunks` unwraps.
-    ``results``: zero-row results of ``compute``, for the output shapes and dtypes.
+    ``results``: zero-row results of ``compute``, for the output shapes and dtypes. Each
+    task also gets its block's index over the leading axes (:class:`Located` turns it into
+    offsets for error messages).
     """
     import dask.array as da
     from dask.array.core import unify_chunks
+    from dask.layers import ArrayBlockIdDep
 
     depth = max(a.ndim - core for a, core in zip(arrays, cores))
     leading = tuple(f"l{axis}" for axis in range(depth))
@@ -129,14 +140,22 @@ def _blockwise(compute: Callable, arrays: list, cores: tuple[int, ...], results:
         a = da.asarray(a)
         pairs.append((a, leading[depth - (a.ndim - core):]))
         distinct += [a, pairs[-1][1] + tuple(f"c{k}_{j}" for j in range(core))]
-    aligned = unify_chunks(*distinct)[1]
+    common, aligned = unify_chunks(*distinct)
     inputs = []
     for a, (_, index) in zip(aligned, pairs):
         inputs += [a, index + tuple(f"k{j}" for j in range(a.ndim - len(index)))]
     given = {f"k{j}" for core in cores for j in range(core)}
-    name = f"{compute.__name__}-{da.core.tokenize(compute, *inputs)}"
+    name = f"{compute.__name__}-{da.core.tokenize(compute, names, *inputs)}"
+    chunks = tuple(common[axis] for axis in leading)
+    # argument k's leading axis i is the result's axis `depth - m + i` (m: its leading axes)
+    # unless it has length 1 there, broadcast: then its index stays put (None)
+    axes = tuple(
+        tuple(None if a.shape[i] == 1 else depth - (a.ndim - core) + i for i in range(a.ndim - core))
+        for a, core in zip(aligned, cores))
+    located = Located(compute, names, chunks, axes)
+    inputs = [ArrayBlockIdDep(chunks), leading] + inputs
     if several:
-        tuples = da.blockwise(compute, leading, *inputs, concatenate=False, dtype=object,
+        tuples = da.blockwise(located, leading, *inputs, concatenate=False, dtype=object,
                               meta=np.empty((0,) * depth, object), align_arrays=False,
                               name=name)
         return tuple(
@@ -148,7 +167,7 @@ def _blockwise(compute: Callable, arrays: list, cores: tuple[int, ...], results:
     (r,) = results
     components = {f"k{j}": n for j, n in enumerate(r.shape[1:])}
     return da.blockwise(
-        compute, leading + tuple(components), *inputs, name=name, dtype=r.dtype,
+        located, leading + tuple(components), *inputs, name=name, dtype=r.dtype,
         meta=np.empty((0,) * (depth + r.ndim - 1), r.dtype), align_arrays=False,
         concatenate=not given - set(components),  # a contracted axis: blocks as lists
         new_axes={k: n for k, n in components.items() if k not in given},
@@ -157,8 +176,7 @@ def _blockwise(compute: Callable, arrays: list, cores: tuple[int, ...], results:
 
 
 class Chunks:
-    """``function`` called once per chunk, picklable (for workers in other processes); a
-    ValueError from a chunk says that its index counts within that chunk."""
+    """``function`` called once per chunk, picklable (for workers in other processes)."""
 
     def __init__(self, function: Callable, name: str | None = None):
         self.function = function
@@ -170,10 +188,57 @@ class Chunks:
             while isinstance(block, list):  # one block per component axis (see _blockwise)
                 (block,) = block
             chunks.append(block)
+        return self.function(*chunks)
+
+
+class Located:
+    """``compute`` on one block, given first the block's index over the result's leading
+    axes; a :class:`~quatlearn.errors.BadEntryError` from it is raised again at the index
+    in the whole argument it names.
+
+    ``names``: the arguments' names, in order; ``chunks``: the result's leading chunks;
+    ``axes[k][i]``: the result's axis that argument ``k``'s leading axis ``i`` runs along,
+    None where it is broadcast (length 1: its index there is always 0). Picklable.
+    """
+
+    def __init__(self, compute: Callable, names: tuple[str, ...], chunks: tuple[tuple, ...],
+                 axes: tuple[tuple[int | None, ...], ...]):
+        self.compute, self.names, self.axes = compute, names, axes
+        self.starts = tuple(tuple(itertools.accumulate(sizes[:-1], initial=0)) for sizes in chunks)
+        self.__name__ = compute.__name__
+
+    def __call__(self, block: tuple[int, ...], *blocks):
         try:
-            return self.function(*chunks)
-        except ValueError as error:
-            raise ValueError(f"{error} (an index within one chunk of the Dask array)") from None
+            return self.compute(*blocks)
+        except BadEntryError as error:
+            offset = self._offset(error, block)
+            if offset is None:
+                self._note(error, block)
+                raise
+            raise error.moved(offset) from None
+        except ValueError as error:  # one whose index (if any) the chunk alone knows
+            self._note(error, block)
+            raise
+
+    def _offset(self, error: BadEntryError, block: tuple[int, ...]) -> tuple[int, ...] | None:
+        """Where the part in ``block`` of the argument ``error`` names starts in the whole
+        argument; None where that is unknown: a name that is no argument of this call (a
+        function built on another names the other's), an index over other axes than the
+        argument's leading ones, chunks of unknown size."""
+        if error.name not in self.names:
+            return None
+        axes = self.axes[self.names.index(error.name)]
+        if len(axes) != len(error.index):
+            return None
+        offset = tuple(0 if axis is None else self.starts[axis][block[axis]] for axis in axes)
+        return None if any(math.isnan(start) for start in offset) else tuple(map(int, offset))
+
+    def _note(self, error: ValueError, block: tuple[int, ...]) -> None:
+        starts = [start[b] for start, b in zip(self.starts, block)]
+        where = ("its chunk sizes are unknown" if any(math.isnan(s) for s in starts)
+                 else f"it starts at [{', '.join(str(int(s)) for s in starts)}] of the leading axes")
+        error.add_note(f"raised by Dask block {block} ({where}): an index in the message "
+                       "counts within that block")
 
 
 class Kernel(Chunks):

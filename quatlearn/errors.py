@@ -5,10 +5,12 @@
     ├── SlideMismatchError         a derived result differs from the slide's printed formula
     ├── UnknownNameError(KeyError) an unknown derivation / message type / exercise set; lists the valid names
     ├── CodegenDriftError          committed generated code differs from what the derivations give
-    └── GradingError               the grader itself could not run (not a student's failure)
+    ├── GradingError               the grader itself could not run (not a student's failure)
+    └── BadEntryError(ValueError)  a bad entry of an array argument (inf, NaN, a zero quaternion…) at an index
 
-Bad user input to the numeric and tf APIs is a plain ``ValueError`` (or ``TypeError``)
-that names the function, the argument, what was expected and what was given.
+Bad user input to the numeric and tf APIs is a ``ValueError`` (or ``TypeError``) that
+names the function, the argument, what was expected and what was given; where that is one
+entry of an array, a :class:`BadEntryError`, which keeps those parts as attributes.
 """
 
 from __future__ import annotations
@@ -66,3 +68,31 @@ class CodegenDriftError(QuatlearnError):
 
 class GradingError(QuatlearnError):
     """The grader could not run (unknown set, unreadable submission, broken bundle)."""
+
+
+class BadEntryError(QuatlearnError, ValueError):
+    """A bad entry of an array argument, found at ``index`` (a tuple of ints over the
+    argument's leading axes, ``()`` for an argument that has none):
+
+        multiply(): q must be finite (no inf or NaN); q[3] is [nan, 0.0, 0.0, 0.0]
+        normalize(): q must be non-zero; got [0.0, 0.0, 0.0, 0.0]          (index ())
+
+    ``value`` is what the message shows after "is" (the entry as a number or nested list,
+    or a word such as "zero") or after "got" (the whole argument). The parts let
+    ``quatlearn._dask`` name the index in a whole Dask array (:meth:`moved`) for an error
+    found in one of its chunks; the message is built from them, never parsed.
+    """
+
+    def __init__(self, function: str, name: str, requirement: str, index: tuple[int, ...], value):
+        self.function, self.name, self.requirement = function, name, requirement
+        self.index, self.value = tuple(index), value
+        where = f"{name}[{', '.join(map(str, self.index))}] is" if self.index else "got"
+        super().__init__(f"{function}(): {name} {requirement}; {where} {value}")
+
+    def __reduce__(self):  # pickled with its parts (a worker in another process raises it)
+        return type(self), (self.function, self.name, self.requirement, self.index, self.value)
+
+    def moved(self, offset: tuple[int, ...]) -> BadEntryError:
+        """The same error at ``index + offset``, one offset per axis of the index."""
+        index = tuple(i + o for i, o in zip(self.index, offset, strict=True))
+        return type(self)(self.function, self.name, self.requirement, index, self.value)

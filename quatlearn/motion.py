@@ -38,6 +38,7 @@ from . import _backend, _dask
 from ._batched import as_array, check_finite, output
 from ._log_norm import NEAR_UNIT, log_norm_near_unit
 from ._motion_scalar import ARGUMENTS, FRAMES, GIMBAL_LOCK_COS, METHODS
+from .errors import BadEntryError
 from ._validate import require_choice
 
 __all__ = ["exp", "log", "from_rotvec", "to_rotvec", "integrate", "angular_velocity",
@@ -72,11 +73,9 @@ def _array(function: str, name: str, value) -> np.ndarray:
 
 
 def _raise_at(function: str, name: str, array: np.ndarray, bad: np.ndarray, text: str):
-    """The ValueError for the first True of ``bad`` (one per row of ``array``)."""
-    if bad.ndim == 0:
-        raise ValueError(f"{function}(): {name} {text}; got {array.tolist()}")
-    index = tuple(int(i) for i in np.argwhere(bad)[0])
-    raise ValueError(f"{function}(): {name} {text}; {name}[{', '.join(map(str, index))}] is {array[index].tolist()}")
+    """The BadEntryError (a ValueError) for the first True of ``bad`` (one per row of ``array``)."""
+    index = tuple(int(i) for i in np.argwhere(bad)[0]) if bad.ndim else ()
+    raise BadEntryError(function, name, text, index, array[index].tolist())
 
 
 def _positive(function: str, name: str, array: np.ndarray) -> None:

@@ -2,12 +2,14 @@
 
 Conventions under test (``quatlearn._dask``): leading-axis chunks kept (one kernel call per
 chunk), component axes rechunked whole, NumPy and list arguments broadcast against Dask
-ones, ``out=`` refused, shape errors at once, inf/NaN errors when computed, tuple results
-(``to_axis_angle``) as tuples of Dask arrays; ``import quatlearn`` never imports dask.
+ones, ``out=`` refused, shape errors at once, inf/NaN/zero errors when computed, naming the
+index in the whole argument as the NumPy call does, tuple results (``to_axis_angle``) as
+tuples of Dask arrays; ``import quatlearn`` never imports dask.
 """
 
 from __future__ import annotations
 
+import math
 import pickle
 import subprocess
 import sys
@@ -19,6 +21,7 @@ from hypothesis import strategies as st
 
 import quatlearn as ql
 from quatlearn import _dask, motion, numeric
+from quatlearn.errors import BadEntryError
 
 da = pytest.importorskip("dask.array")
 import dask  # noqa: E402
@@ -190,8 +193,176 @@ def test_inf_and_nan_are_refused_when_computed(function):
     name = CALLS[function][0]
     lazy = getattr(ql, function)(*[da.from_array(a, chunks=4) for a in arguments])
     with pytest.raises(ValueError, match=rf"^{function}\(\): {name} must be finite \(no inf or NaN\); "
-                                         rf"{name}\[1\] is .*\(an index within one chunk of the Dask array\)$"):
+                                         rf"{name}\[9\] is (nan|\[nan, .*\])$"):
         lazy.compute(scheduler="sync")
+
+
+def test_the_index_counts_in_the_whole_array_not_the_chunk():
+    q = _unit(30_000)
+    q[10_017] = [np.nan, 0.0, 0.0, 0.0]
+    lazy = ql.multiply(_unit(1), da.from_array(q, chunks=(1000, 4)))
+    with pytest.raises(BadEntryError) as raised:
+        lazy.compute(scheduler="threads")
+    assert str(raised.value) == "multiply(): q must be finite (no inf or NaN); q[10017] is [nan, 0.0, 0.0, 0.0]"
+    assert (raised.value.function, raised.value.name, raised.value.index) == ("multiply", "q", (10017,))
+    assert not getattr(raised.value, "__notes__", None)
+
+
+def _raised(call) -> ValueError:
+    with pytest.raises(ValueError) as raised:
+        call()
+    return raised.value
+
+
+def _same_error(function, arguments: list, chunks: list) -> None:
+    """``function`` on ``arguments`` — Dask arrays where ``chunks`` gives their chunks, NumPy
+    where None — raises, when computed, the very error of the NumPy call on them all."""
+    want = _raised(lambda: function(*arguments))
+    lazy = function(*[a if c is None else da.from_array(a, chunks=c) for a, c in zip(arguments, chunks)])
+    got = _raised(lambda: dask.compute(*(lazy if isinstance(lazy, tuple) else (lazy,)), scheduler="sync"))
+    assert isinstance(want, BadEntryError) and type(got) is type(want)
+    assert str(got) == str(want)
+    assert (got.name, got.index) == (want.name, want.index)
+    assert not getattr(got, "__notes__", None)
+
+
+@st.composite
+def _layouts(draw, most: int = 5):
+    """A leading shape of 1-3 axes, a chunking of it, and an index in it."""
+    shape = tuple(draw(st.lists(st.integers(1, most), min_size=1, max_size=3)))
+    chunks = tuple(draw(st.integers(1, n)) for n in shape)
+    index = tuple(draw(st.integers(0, n - 1)) for n in shape)
+    return shape, chunks, index
+
+
+@st.composite
+def _broadcast(draw, shape: tuple[int, ...]):
+    """A leading shape that broadcasts to ``shape``: some of its last axes, some of them 1."""
+    kept = shape[len(shape) - draw(st.integers(0, len(shape))):]
+    return tuple(1 if draw(st.booleans()) else n for n in kept)
+
+
+def _spoil(array: np.ndarray, index: tuple[int, ...], bad: str, component: int) -> None:
+    """Make ``array[index]`` (a row, or a number where ``array`` has no component axis) bad."""
+    if bad == "zero":
+        array[index] = 0.0
+    elif array.ndim > len(index):
+        array[index + (component % array.shape[-1],)] = {"nan": np.nan, "inf": np.inf, "-inf": -np.inf}[bad]
+    else:
+        array[index] = {"nan": np.nan, "inf": np.inf, "-inf": -np.inf, "negative": -0.5}[bad]
+
+
+@settings(max_examples=40, deadline=None)
+@given(data=st.data(), layout=_layouts(), bad=st.sampled_from(["nan", "inf", "-inf"]),
+       component=st.integers(0, 3), in_dask=st.booleans())
+def test_a_bad_row_of_either_argument_of_multiply_is_named_in_the_whole_array(data, layout, bad,
+                                                                                 component, in_dask):
+    """``p`` Dask on 1-3 chunked leading axes, ``q`` NumPy broadcast against it (its index
+    is its own): the bad row in either is named as the NumPy call names it."""
+    shape, chunks, index = layout
+    narrow = data.draw(_broadcast(shape))
+    p, q = _unit(math.prod(shape)).reshape(shape + (4,)), _unit(math.prod(narrow)).reshape(narrow + (4,))
+    if in_dask:
+        _spoil(p, index, bad, component)
+    else:
+        _spoil(q, tuple(i % n for i, n in zip(index[len(shape) - len(narrow):], narrow)), bad, component)
+    split = data.draw(st.integers(1, 4))  # the component axis may be chunked too
+    _same_error(ql.multiply, [p, q], [chunks + (split,), None])
+
+
+@settings(max_examples=40, deadline=None)
+@given(layout=_layouts(), bad=st.sampled_from(["nan", "inf", "zero"]), component=st.integers(0, 3),
+       function=st.sampled_from(["normalize", "inverse", "to_matrix", "to_rpy", "to_axis_angle",
+                                 "log", "to_rotvec", "exp"]))
+def test_a_bad_row_of_one_argument_is_named_in_the_whole_array(layout, bad, component, function):
+    """inf and NaN everywhere, zero rows where a division needs them non-zero (a tuple
+    result, ``to_axis_angle``, included)."""
+    if bad == "zero" and function in ("to_axis_angle", "exp"):  # defined at zero
+        bad = "nan"
+    shape, chunks, index = layout
+    q = _unit(math.prod(shape)).reshape(shape + (4,))
+    _spoil(q, index, bad, component)
+    _same_error(getattr(ql, function), [q], [chunks + (4,)])
+
+
+@settings(max_examples=40, deadline=None)
+@given(data=st.data(), layout=_layouts(), which=st.sampled_from(["q1", "q2", "dt"]),
+       component=st.integers(0, 3))
+def test_angular_velocity_names_the_bad_entry_of_any_argument_in_the_whole_array(data, layout, which,
+                                                                                  component):
+    """Three arguments: ``q1`` and ``q2`` Dask, chunked differently, ``dt`` NumPy broadcast
+    against them; a NaN or zero quaternion, a NaN or non-positive time step."""
+    shape, chunks, index = layout
+    other = tuple(data.draw(st.integers(1, n)) for n in shape)
+    narrow = data.draw(_broadcast(shape))
+    q1, q2 = (_unit(math.prod(shape)).reshape(shape + (4,)) for _ in range(2))
+    dt = RNG.uniform(0.1, 1.0, narrow)
+    if which == "dt":
+        at = tuple(i % n for i, n in zip(index[len(shape) - len(narrow):], narrow))
+        _spoil(dt, at, data.draw(st.sampled_from(["nan", "inf", "zero", "negative"])), component)
+    else:
+        _spoil(q1 if which == "q1" else q2, index, data.draw(st.sampled_from(["nan", "zero"])), component)
+    _same_error(motion.angular_velocity, [q1, q2, dt], [chunks + (4,), other + (4,), None])
+
+
+def test_a_bad_time_step_in_a_dask_dt_is_named_in_the_whole_array():
+    q1, q2, dt = _unit(20), _unit(20), RNG.uniform(0.1, 1.0, 20)
+    dt[13] = -1.0
+    _same_error(motion.angular_velocity, [q1, q2, dt], [None, 6, 4])
+    dt[13], dt[3] = 1.0, np.nan  # a number argument: the Dask one, on its own
+    _same_error(motion.angular_velocity, [q1, q2, dt], [None, None, 7])
+
+
+def test_a_zero_row_of_a_dask_argument_without_leading_axes_is_named_as_numpy_names_it():
+    _same_error(ql.normalize, [np.zeros(4)], [(2,)])
+    _same_error(ql.multiply, [np.zeros((3, 4)) + np.nan, np.ones(4)], [None, (4,)])
+
+
+def test_bad_entry_errors_pickle_with_their_parts():
+    error = BadEntryError("log", "q", "must be non-zero", (2, 5), [0.0, 0.0, 0.0, 0.0])
+    again = pickle.loads(pickle.dumps(error))
+    assert type(again) is BadEntryError and str(again) == str(error)
+    assert str(again) == "log(): q must be non-zero; q[2, 5] is [0.0, 0.0, 0.0, 0.0]"
+    assert str(again.moved((10, 0))) == "log(): q must be non-zero; q[12, 5] is [0.0, 0.0, 0.0, 0.0]"
+    assert str(BadEntryError("norm", "q", "must be finite", (), [np.nan] * 4)) == \
+        "norm(): q must be finite; got [nan, nan, nan, nan]"
+
+
+def test_other_errors_from_a_chunk_keep_their_message_and_name_the_block():
+    """A ValueError that is no BadEntryError (``from_matrix``'s rotation check) cannot be
+    moved: a note names the block and where it starts."""
+    m = ql.to_matrix(_unit(50))
+    m[33, 0, 0] = 5.0
+    got = _raised(lambda: ql.from_matrix(da.from_array(m, chunks=(10, 3, 3))).compute(scheduler="sync"))
+    assert str(got).startswith("from_matrix(): m must be a rotation matrix") and str(got).endswith("m[3] is not")
+    assert got.__notes__ == ["raised by Dask block (3,) (it starts at [30] of the leading axes): an index "
+                             "in the message counts within that block"]
+
+
+def test_chunks_of_unknown_size_leave_the_index_in_the_block_and_say_so():
+    q = np.ones((30, 4))
+    q[17] = 0.0
+    x = da.from_array(q, chunks=10)
+    unknown = x[x[:, 0] > -1]  # a boolean selection (keeping every row): Dask cannot know the chunk sizes
+    got = _raised(lambda: ql.normalize(unknown).compute(scheduler="sync"))
+    assert str(got) == "normalize(): q must be non-zero; q[7] is zero"
+    assert got.__notes__ == ["raised by Dask block (1,) (its chunk sizes are unknown): an index in the "
+                             "message counts within that block"]
+
+
+@_dask.chunked(1)
+def _squared(x):
+    """A function built on another: its error names multiply's ``p``, not this ``x``."""
+    return ql.multiply(x, x)
+
+
+def test_an_error_naming_no_argument_of_the_chunked_function_is_left_in_the_block():
+    x = _unit(12)
+    x[8, 1] = np.inf
+    got = _raised(lambda: _squared(da.from_array(x, chunks=5)).compute(scheduler="sync"))
+    assert str(got) == "multiply(): p must be finite (no inf or NaN); p[3] is " + str(x[8].tolist())
+    assert got.__notes__ == ["raised by Dask block (1,) (it starts at [5] of the leading axes): an index "
+                             "in the message counts within that block"]
 
 
 def test_the_numpy_backend_computes_the_same_chunks(monkeypatch):
@@ -262,5 +433,5 @@ def test_a_distributed_local_cluster_computes_the_chunks():
         np.testing.assert_array_equal(angle, want_angle)
         bad = p.copy()
         bad[27, 2] = np.inf
-        with pytest.raises(ValueError, match=r"^normalize\(\): q must be finite.*q\[7\] is"):
+        with pytest.raises(ValueError, match=r"^normalize\(\): q must be finite.*q\[27\] is"):
             ql.normalize(da.from_array(bad, chunks=20)).compute()
