@@ -4,6 +4,7 @@ lookup with a clear error, and the rich rendering of a result."""
 from __future__ import annotations
 
 import argparse
+import math
 import os
 
 from rich.console import Console
@@ -15,12 +16,42 @@ from ..grading import messages, sets
 from ..grading.report import SubmissionResult
 
 
+#: the range ``--timeout`` accepts (seconds per check)
+TIMEOUT_RANGE = (0.1, 3600.0)
+#: the least ``--memory`` (MB): a correct submission importing numpy needs about 150 MB of
+#: address space in the sandboxed child; below this every submission would fail to import
+MIN_MEMORY_MB = 256
+
+
+def _timeout(text: str) -> float:
+    low, high = TIMEOUT_RANGE
+    try:
+        seconds = float(text)
+    except ValueError:
+        seconds = math.nan
+    if not low <= seconds <= high:  # NaN fails too
+        raise argparse.ArgumentTypeError(f"expected seconds per check from {low:g} to {high:g}; got {text!r}")
+    return seconds
+
+
+def _memory(text: str) -> int:
+    try:
+        megabytes = int(text)
+    except ValueError:
+        megabytes = -1
+    if megabytes < MIN_MEMORY_MB:
+        raise argparse.ArgumentTypeError(
+            f"expected a whole number of MB, at least {MIN_MEMORY_MB} (the child needs about 150 MB "
+            f"to import numpy); got {text!r}")
+    return megabytes
+
+
 def add_limits(parser: argparse.ArgumentParser) -> None:
-    """``--timeout S`` and ``--memory MB``."""
-    parser.add_argument("--timeout", type=float, metavar="S",
+    """``--timeout S`` and ``--memory MB``, each refused (exit 2) outside its range."""
+    parser.add_argument("--timeout", type=_timeout, metavar="S",
                         help="seconds per check (default: the set's, usually 3)")
-    parser.add_argument("--memory", type=int, default=2048, metavar="MB",
-                        help="memory limit of the submission's process (default 2048)")
+    parser.add_argument("--memory", type=_memory, default=2048, metavar="MB",
+                        help=f"memory limit of the submission's process (default 2048, at least {MIN_MEMORY_MB})")
 
 
 def find_set(name: str, errors: Console):

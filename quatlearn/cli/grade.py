@@ -99,6 +99,11 @@ def run(args: argparse.Namespace) -> int:
     if args.out and not outside_package(args.out, "results", "pass --out a folder of your own, "
                                         "e.g. --out results", errors):
         return 2
+    if args.out and not folder:  # never a one-row gradebook.csv over the class's
+        errors.print(f"[bold red]error:[/] --out is where a folder's results go, and {escape(str(target))} "
+                     "is one submission: its result is printed here (--json prints Gradescope's "
+                     "results.json); leave out --out", highlight=False)
+        return 2
     problem = folder_problem(args.out) if folder else None
     if problem:
         errors.print(f"[bold red]error:[/] --out {escape(args.out)}: cannot write the results there: "

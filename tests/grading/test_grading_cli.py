@@ -35,6 +35,40 @@ def test_check_finds_the_set_from_the_file_and_counts_hidden_checks(course, caps
     assert "public checks passed (1 hidden check run at grading)" in capsys.readouterr().out
 
 
+@pytest.mark.parametrize("verb", [["check", "exercises/tiny/solution.py"],
+                                  ["grade", "tiny", "exercises/tiny/solution.py"]], ids=["check", "grade"])
+@pytest.mark.parametrize("option, value", [
+    ("--timeout", "0"), ("--timeout", "-1"), ("--timeout", "nan"), ("--timeout", "inf"), ("--timeout", "1e9"),
+    ("--timeout", "three"), ("--memory", "-1"), ("--memory", "0"), ("--memory", "100"), ("--memory", "2.5e3"),
+    ("--memory", "lots")])
+def test_limits_out_of_range_exit_2_naming_the_option(course, capsys, verb, option, value):
+    """A limit that would grade nothing (a zero timeout, too little memory for numpy's import)
+    or not at all (-1 MB, which a cgroup reads as no limit) is refused, never replaced by
+    the default or passed on."""
+    with pytest.raises(SystemExit) as stop:
+        main([*verb, option, value])
+    assert stop.value.code == 2
+    err = capsys.readouterr().err
+    assert f"argument {option}: expected" in err and repr(value) in err and "Traceback" not in err
+
+
+def test_out_with_one_submission_is_refused(course, capsys):
+    """--out names where a folder's reports and gradebook go: with one submission it would be
+    ignored (or a one-row gradebook.csv would replace the class's), so it is an error."""
+    (course / "results").mkdir()
+    (course / "results" / "gradebook.csv").write_text("the class's\n")
+    assert main(["grade", "tiny", "exercises/tiny/solution.py", "--out", "results"]) == 2
+    err = capsys.readouterr().err
+    assert "--out is where a folder's results go" in err and "solution.py" in err
+    assert (course / "results" / "gradebook.csv").read_text() == "the class's\n"
+
+
+def test_limits_in_range_are_used(course, capsys):
+    assert main(["grade", "tiny", "exercises/tiny/solution.py", "--timeout", "0.5", "--memory", "256"]) == 0
+    log = capsys.readouterr().err  # the grader log's sandbox line states the limits applied
+    assert "memory 256 MB" in log and "0.5 s per check" in log
+
+
 def test_check_exits_1_when_a_public_check_fails(course, capsys):
     assert main(["check", "exercises/tiny/student.py"]) == 1
     assert "3 of 3 public checks failed" in capsys.readouterr().out
