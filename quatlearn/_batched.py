@@ -31,8 +31,8 @@ import numpy as np
 
 from . import _backend, _dask
 from ._generated.signatures import ARGUMENTS, SIGNATURES
-from .errors import BadEntryError
 from ._validate import kind
+from .errors import BadEntryError
 
 _FLOATS = (np.dtype(np.float64), np.dtype(np.float32))
 

@@ -89,8 +89,9 @@ class BadEntryError(QuatlearnError, ValueError):
         where = f"{name}[{', '.join(map(str, self.index))}] is" if self.index else "got"
         super().__init__(f"{function}(): {name} {requirement}; {where} {value}")
 
-    def __reduce__(self):  # pickled with its parts (a worker in another process raises it)
-        return type(self), (self.function, self.name, self.requirement, self.index, self.value)
+    def __reduce__(self):  # pickled with its parts and notes (a worker in another process raises it)
+        return (type(self), (self.function, self.name, self.requirement, self.index, self.value),
+                self.__dict__)
 
     def moved(self, offset: tuple[int, ...]) -> BadEntryError:
         """The same error at ``index + offset``, one offset per axis of the index."""

@@ -38,8 +38,8 @@ from . import _backend, _dask
 from ._batched import as_array, check_finite, output
 from ._log_norm import NEAR_UNIT, log_norm_near_unit
 from ._motion_scalar import ARGUMENTS, FRAMES, GIMBAL_LOCK_COS, METHODS
-from .errors import BadEntryError
 from ._validate import require_choice
+from .errors import BadEntryError
 
 __all__ = ["exp", "log", "from_rotvec", "to_rotvec", "integrate", "angular_velocity",
            "rpy_rates_to_omega", "omega_to_rpy_rates", "METHODS", "FRAMES", "GIMBAL_LOCK_COS"]

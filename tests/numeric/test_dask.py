@@ -326,6 +326,8 @@ def test_bad_entry_errors_pickle_with_their_parts():
     assert str(again.moved((10, 0))) == "log(): q must be non-zero; q[12, 5] is [0.0, 0.0, 0.0, 0.0]"
     assert str(BadEntryError("norm", "q", "must be finite", (), [np.nan] * 4)) == \
         "norm(): q must be finite; got [nan, nan, nan, nan]"
+    error.add_note("raised by Dask block (1,)")
+    assert pickle.loads(pickle.dumps(error)).__notes__ == ["raised by Dask block (1,)"]
 
 
 def test_other_errors_from_a_chunk_keep_their_message_and_name_the_block():
