@@ -37,10 +37,12 @@ except ImportError:  # loaded by path inside the sandboxed child
     sys.modules[_spec.name] = exprtree
     _spec.loader.exec_module(exprtree)
 
-__all__ = ["MAX_ITEMS", "WireError", "answer", "decode", "decode_arg", "describe_error", "describe_syntax_error",
+__all__ = ["MAX_DEPTH", "MAX_ITEMS", "WireError", "answer", "decode", "decode_arg", "describe_error", "describe_syntax_error",
            "encode", "encode_arg"]
 
 MAX_ITEMS = 1_000_000
+#: the deepest nesting of sequences and objects an answer may have (a batch of quaternions is 2)
+MAX_DEPTH = 32
 MAX_STR = 10_000
 _INT = re.compile(r"-?[0-9]{1,400}")
 
@@ -55,7 +57,7 @@ def _number(value: float) -> dict:
     return {"t": "float", "v": "nan" if math.isnan(value) else ("inf" if value > 0 else "-inf")}
 
 
-def encode(value, *, expect_expr: bool = False, fields_of: tuple[str, ...] = (), _budget=None):
+def encode(value, *, expect_expr: bool = False, fields_of: tuple[str, ...] = (), _budget=None, _depth=0):
     """JSON-safe description of ``value`` (child side).
 
     ``expect_expr`` turns strings into expression trees with the safe text parser;
@@ -65,7 +67,10 @@ def encode(value, *, expect_expr: bool = False, fields_of: tuple[str, ...] = (),
     budget[0] -= 1
     if budget[0] < 0:
         raise WireError(f"answer has more than {MAX_ITEMS} items")
-    again = lambda item: encode(item, expect_expr=expect_expr, fields_of=fields_of, _budget=budget)
+    if _depth > MAX_DEPTH:
+        raise WireError(f"answer nested more than {MAX_DEPTH} levels deep")
+    again = lambda item: encode(item, expect_expr=expect_expr, fields_of=fields_of, _budget=budget,
+                                _depth=_depth + 1)
     if value is None:
         return {"t": "none"}
     if isinstance(value, bool):
@@ -328,12 +333,16 @@ class Message:
         return f"{self.type_name}({', '.join(f'{k}={v!r}' for k, v in self.fields.items())})"
 
 
-def decode(data, _budget=None):
-    """Parent side: a checked Python value (numbers, tuples, lists, numpy arrays, Expr, ...)."""
+def decode(data, _budget=None, _depth=0):
+    """Parent side: a checked Python value (numbers, tuples, lists, numpy arrays, Expr, ...),
+    at most MAX_ITEMS items and MAX_DEPTH levels (so that nothing recursing over it later,
+    a message showing it, can run out of stack)."""
     budget = _budget if _budget is not None else [MAX_ITEMS]
     budget[0] -= 1
     if budget[0] < 0:
         raise WireError("answer too large")
+    if _depth > MAX_DEPTH:
+        raise WireError(f"answer nested more than {MAX_DEPTH} levels deep")
     if not isinstance(data, dict) or not isinstance(data.get("t"), str):
         raise WireError("malformed answer")
     tag = data["t"]
@@ -351,7 +360,7 @@ def decode(data, _budget=None):
     if tag == "float":
         return _float(data.get("v"))
     if tag == "complex":
-        parts = [decode(data.get(key), budget) for key in ("re", "im")]
+        parts = [decode(data.get(key), budget, _depth + 1) for key in ("re", "im")]
         if not all(type(part) is float for part in parts):
             raise WireError("malformed complex number")
         return complex(*parts)
@@ -369,7 +378,7 @@ def decode(data, _budget=None):
         items = data.get("v")
         if not isinstance(items, list):
             raise WireError("malformed sequence")
-        values = [decode(item, budget) for item in items]
+        values = [decode(item, budget, _depth + 1) for item in items]
         return tuple(values) if tag == "tuple" else values
     if tag == "ndarray":
         import numpy as np
@@ -390,7 +399,8 @@ def decode(data, _budget=None):
         fields = data.get("fields")
         if not isinstance(fields, dict) or len(fields) > 32:
             raise WireError("malformed object")
-        return Message(_label(data.get("type"), 120), {_label(k, 40): decode(v, budget) for k, v in fields.items()})
+        fields = {_label(k, 40): decode(v, budget, _depth + 1) for k, v in fields.items()}
+        return Message(_label(data.get("type"), 120), fields)
     if tag == "other":
         return Other(_label(data.get("type", "?"), 120), _label(data.get("why", ""), 300))
     raise WireError(f"unknown answer tag {tag[:20]!r}")

@@ -45,6 +45,8 @@ __all__ = ["Case", "Check", "Context", "ExpressionCheck", "FunctionCheck"]
 SHOWN = 3
 #: a mistake model's prediction that the call raises
 _RAISES = object()
+#: a reply without one result per case (only a tampered answer channel makes one)
+NO_ANSWER = "no answer came back for this check (the answer channel was tampered with)"
 
 
 @dataclass(frozen=True)
@@ -103,6 +105,8 @@ class FunctionCheck:
     def score(self, reply: Reply, context: Context) -> CheckResult:
         if reply.failure:
             return self._result(0, [_failure(reply)])
+        if len(reply.results) != len(self.cases):  # never a pass for a case nobody answered
+            return self._result(0, [NO_ANSWER])
         failures, outcomes, raised = [], [], set()
         for case, expected, result in zip(self.cases, self.expected, reply.results):
             call = f"{self.answer}({', '.join(show(a) for a in case.args)})"
@@ -233,7 +237,7 @@ class ExpressionCheck:
 
     def needs_worker(self, reply: Reply) -> bool:
         """Whether scoring ``reply`` will ask the equivalence worker (so it can start early)."""
-        if reply.failure or not reply.results[0].ok:
+        if reply.failure or len(reply.results) != 1 or not reply.results[0].ok:
             return False
         tree, problem = self._tree(reply.results[0].value)
         return not problem and not structural(tree, self.reference_tree)
@@ -241,6 +245,8 @@ class ExpressionCheck:
     def score(self, reply: Reply, context: Context) -> CheckResult:
         if reply.failure:
             return self._result(0, _failure(reply))
+        if len(reply.results) != 1:
+            return self._result(0, NO_ANSWER)
         result = reply.results[0]
         if not result.ok:
             return self._result(0, context.error(result.error, self.answer))

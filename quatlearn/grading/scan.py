@@ -126,9 +126,8 @@ def runtime_uses(violations) -> list[dict]:
     for violation in violations or ():
         if not isinstance(violation, dict) or violation.get("kind") != "reference":
             continue
-        line = violation.get("line")
-        answer = violation.get("answer")
-        uses.append({"name": str(violation.get("module", "quatlearn"))[:120],
+        line, answer, module = violation.get("line"), violation.get("answer"), violation.get("module")
+        uses.append({"name": module[:120] if isinstance(module, str) else "quatlearn",
                      "line": line if isinstance(line, int) else None,
                      "function": answer if isinstance(answer, str) else None,
                      "how": "imports" if violation.get("how") == "imports" else "uses"})
