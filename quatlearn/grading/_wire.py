@@ -101,6 +101,9 @@ def encode(value, *, expect_expr: bool = False, fields_of: tuple[str, ...] = (),
         return _encode_numpy(value, again)
     if isinstance(value, (tuple, list)):
         tag = "tuple" if isinstance(value, tuple) else "list"
+        size = tuple.__len__(value) if isinstance(value, tuple) else list.__len__(value)
+        if size > budget[0]:  # at once, rather than after a million items
+            raise WireError(f"answer has more than {MAX_ITEMS} items")
         items = tuple.__iter__(value) if isinstance(value, tuple) else list.__iter__(value)
         return {"t": tag, "v": [again(item) for item in items]}
     if fields_of and module.startswith(fields_of):
@@ -109,24 +112,25 @@ def encode(value, *, expect_expr: bool = False, fields_of: tuple[str, ...] = (),
 
 
 def _encode_numpy(value, again):
+    """A numpy array or scalar by its real data: read through numpy's own (C) methods, never
+    through ones a subclass (which may say it is numpy's, ``__module__ = "numpy"``) overrides."""
     import numpy as np
 
     if isinstance(value, np.ndarray):
-        if value.dtype.kind in "biuf":
-            flat = value.astype(float).ravel().tolist()
-            if len(flat) > MAX_ITEMS:
-                raise WireError(f"array with more than {MAX_ITEMS} entries")
-            return {"t": "ndarray", "shape": list(value.shape), "dtype": str(value.dtype),
+        array = np.ndarray.view(value, np.ndarray)
+        if array.size > MAX_ITEMS:
+            raise WireError(f"array with more than {MAX_ITEMS} entries")
+        if array.dtype.kind in "biuf":
+            flat = array.astype(float).ravel().tolist()
+            return {"t": "ndarray", "shape": list(array.shape), "dtype": str(array.dtype),
                     "v": [item if math.isfinite(item) else _number(item)["v"] for item in flat]}
-        if value.dtype.kind == "O":
-            return {"t": "list", "v": [again(item) for item in value.tolist()]}
-        return {"t": "other", "type": f"numpy.ndarray of {value.dtype}"}
-    if isinstance(value, np.bool_):
-        return {"t": "bool", "v": bool(value)}
-    if isinstance(value, np.integer):
-        return {"t": "int", "v": str(int(value))}
-    if isinstance(value, np.floating):
-        return _number(float(value))
+        if array.dtype.kind == "O":
+            return {"t": "list", "v": [again(item) for item in array.tolist()]}
+        return {"t": "other", "type": f"numpy.ndarray of {array.dtype}"}
+    if isinstance(value, np.generic):
+        item = np.generic.item(value)
+        if isinstance(item, (bool, int, float, complex)):
+            return again(item)
     return {"t": "other", "type": _type_name(value)}
 
 

@@ -1,0 +1,159 @@
+"""A red-team pass on the grader: submissions that forge the answer channel, return values that
+lie about what they are, flood or nest their replies to exhaust the grading process, build
+expressions that blow up comparison, or leave kernel objects behind. Each test asserts the
+safe behaviour: no credit for what was not answered, the grader survives and says why, and
+nothing outlives the run. The hostile files are ``hostile/redteam_*.py``; most are graded
+together, in one batch of the tiny set (multiply 2 points, conjugate 1, SQUARE 1, hidden
+multiply 2)."""
+
+from __future__ import annotations
+
+import subprocess
+from pathlib import Path
+
+import pytest
+from conftest import HOSTILE, full_sandbox, scores
+
+from quatlearn.grading import _wire, scan
+from quatlearn.grading.run import Limits, Request, run_submission
+from quatlearn.grading.submissions import Submission
+
+#: System V IPC key the ipc submission uses (its message queue is KEY + 1, semaphores KEY + 2)
+IPC_KEY = 0x51A7E0
+BATCH = {"redteam_float_index.py": {}, "redteam_deep_reply.py": {}, "redteam_expression_bomb.py": {},
+         "redteam_sysv_ipc.py": {"MARK": IPC_KEY}}
+
+
+def _ipc_objects(key: int) -> list[str]:
+    """Lines of /proc/sysvipc/{shm,msg,sem} whose key is ``key``, ``key + 1`` or ``key + 2``."""
+    found = []
+    for kind in ("shm", "msg", "sem"):
+        try:
+            lines = Path(f"/proc/sysvipc/{kind}").read_text().splitlines()[1:]
+        except OSError:
+            continue
+        found += [f"{kind}: {line}" for line in lines if int(line.split()[0]) in (key, key + 1, key + 2)]
+    return found
+
+
+def _remove_ipc(key: int) -> None:
+    for flag, offset in (("-M", 0), ("-Q", 1), ("-S", 2)):
+        subprocess.run(["ipcrm", flag, hex(key + offset)], capture_output=True, check=False)
+
+
+@pytest.fixture(scope="module")
+def batch(grader, tmp_path_factory):
+    """The batch graded once: result by submission name."""
+    folder = tmp_path_factory.mktemp("redteam")
+    for name, fill in BATCH.items():
+        text = (HOSTILE / name).read_text()
+        for key, value in fill.items():
+            text = text.replace("{{" + key + "}}", str(value))
+        (folder / name).write_text(text)
+    try:
+        results = grader.grade_folder(folder, tmp_path_factory.mktemp("redteam-out"))
+        yield {r.submission: r for r in results} | {"ipc left": _ipc_objects(IPC_KEY)}
+    finally:
+        _remove_ipc(IPC_KEY)
+
+
+def _output(result, short: str) -> str:
+    return "\n".join(c.output for c in result.checks if c.name.startswith(short))
+
+
+# -- the answer channel -------------------------------------------------------------------------
+
+
+def test_a_forged_reply_with_float_indices_and_no_results_scores_nothing(batch):
+    # was: "done" lines with "i": 0.0, 1.0, ... and no results passed every function check in
+    # full (the grader moved on to the next request, the reply stayed empty, and an empty
+    # reply failed no case), and made the expression check crash the grader with IndexError
+    result = batch["redteam_float_index"]
+    assert not result.grader_error
+    assert result.score == 0 and scores(result) == {"multiply": 0, "conjugate": 0, "square": 0, "multiply+": 0}
+    for check in result.checks:
+        assert "passed" not in check.output
+
+
+def test_a_reply_nested_hundreds_deep_is_that_answer_s_error(batch):
+    # was: a forged value 400 lists deep decoded, then the report's show() ran out of stack
+    # and the grader stopped with RecursionError
+    result = batch["redteam_deep_reply"]
+    assert not result.grader_error
+    assert scores(result) == {"multiply": 0, "conjugate": 1, "square": 1, "multiply+": 0}
+    assert f"answer nested more than {_wire.MAX_DEPTH} levels deep" in _output(result, "multiply")
+
+
+def test_a_wire_value_deeper_than_the_cap_is_refused_in_process():
+    value = {"t": "float", "v": 1.0}
+    for _ in range(_wire.MAX_DEPTH + 1):
+        value = {"t": "tuple", "v": [value]}
+    with pytest.raises(_wire.WireError, match="nested more than"):
+        _wire.decode(value)
+    nested = 1.0
+    for _ in range(_wire.MAX_DEPTH + 1):
+        nested = [nested]
+    with pytest.raises(_wire.WireError, match="nested more than"):
+        _wire.encode(nested)
+
+
+def test_a_forged_violation_with_a_deep_module_name_is_read_safely():
+    deep: list = []
+    for _ in range(5000):
+        deep = [deep]
+    uses = scan.runtime_uses([{"kind": "reference", "module": deep, "line": 3},
+                              {"kind": "reference", "module": "quatlearn.scalar" + "x" * 500}])
+    assert [u["name"] for u in uses] == ["quatlearn", "quatlearn.scalar" + "x" * 104]
+
+
+# -- values that lie --------------------------------------------------------------------------------
+
+LYING = ("bad_shape", "bad_entries", "bad_dtype", "float_liar", "int_liar", "numpy_int_liar", "text_numbers",
+         "wire_lookalike", "protocols", "recursive", "huge")
+
+
+def test_values_that_lie_arrive_as_their_true_data_and_the_runner_goes_on():
+    # was: an array subclass claiming numpy's module, with a shape of non-numbers, broke the
+    # runner itself ("the grader's sandbox process failed (an internal error)"), and a numpy
+    # integer subclass was sent as what its __int__ said
+    source = (HOSTILE / "redteam_lying_values.py").read_text()
+    outcome = run_submission(Submission.from_source(source), [Request(name, cases=[[]]) for name in LYING],
+                             limits=Limits(timeout=2))
+    assert outcome.children == 1 and outcome.events == []
+    got = dict(zip(LYING, (reply.results[0] for reply in outcome.replies)))
+    for name in ("bad_shape", "bad_entries", "bad_dtype"):
+        assert got[name].value.tolist() == [9.0, 9.0, 9.0, 9.0], name
+    assert got["float_liar"].value == (9.0, 9.0, 9.0, 9.0)
+    assert [type(v) for v in got["float_liar"].value] == [float] * 4
+    assert got["int_liar"].value == (9, 9, 9, 9) and got["numpy_int_liar"].value == 9
+    assert got["text_numbers"].value == ("1.0", "0", "0.0", "0e0")
+    assert repr(got["wire_lookalike"].value) == "<builtins.dict object>"
+    assert repr(got["protocols"].value) == "<submission.Protocols object>"
+    assert [repr(v) for v in (got["recursive"].value[0], got["recursive"].value[1][0])] == [
+        "<submission.Recursive object>"] * 2
+    assert got["huge"].error["message"] == f"could not read the returned value: answer has more than " \
+                                           f"{_wire.MAX_ITEMS} items"
+
+
+# -- the comparison ---------------------------------------------------------------------------------
+
+
+def test_an_expression_built_to_blow_up_comparison_ends_undecided_and_flagged(batch):
+    result = batch["redteam_expression_bomb"]
+    assert scores(result) == {"multiply": 2, "conjugate": 0, "square": 0, "multiply+": 2}
+    square = next(c for c in result.checks if c.name.startswith("square"))
+    assert "inconclusive" in square.flags and "could not decide" in square.output
+
+
+# -- leftovers --------------------------------------------------------------------------------------
+
+
+@full_sandbox
+def test_system_v_ipc_objects_do_not_outlive_the_run(batch):
+    # was: a shared memory segment (its pages written), a message queue and a semaphore set
+    # made by the submission stayed in the kernel after grading, owned by the slot's uid —
+    # RAM held for good, readable by the next submission graded under that uid
+    result = batch["redteam_sysv_ipc"]
+    assert scores(result)["multiply"] == 2
+    assert "made " in result.student_output and "made -1" not in result.student_output
+    assert batch["ipc left"] == []
