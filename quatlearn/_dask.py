@@ -17,8 +17,11 @@ mixed in and broadcast against it) returns a lazy Dask array — a tuple of them
   on the whole array gives: the index counts in the whole argument (``q[1000017]``, not
   the chunk's ``q[17]``; a NumPy argument broadcast against Dask ones keeps its own
   index). Where several entries are bad, the first chunk to fail names one of them, not
-  necessarily the first. Any other ValueError from a chunk gets a note (``add_note``)
-  naming the chunk: an index in its message counts within that chunk.
+  necessarily the first. An error that cannot be placed so (chunks of unknown size, a
+  name that is no argument of the call, any other ValueError such as ``from_matrix``'s)
+  keeps its message and gets a note (``add_note``) naming the block and where it starts:
+  an index in that message counts within the block. Warnings are not moved:
+  ``omega_to_rpy_rates``' gimbal-lock warning names its first index within the chunk.
 
 Dask is imported only when an argument already is a Dask array (:func:`found` looks in
 ``sys.modules``), so ``import quatlearn`` and every NumPy call stay free of it. Install
