@@ -287,6 +287,7 @@ def _worker(config: dict, reply, sandbox, wire, request_fd: int) -> int:
     if uid is not None:
         if config.get("isolate_network", True):
             sandbox.isolate_network()
+        _isolate_ipc(sandbox)
         sandbox.apply_limits(limits, processes=True)
         sandbox.drop_privileges(uid, uid)
     elif config.get("apply_limits", True):
@@ -300,6 +301,18 @@ def _worker(config: dict, reply, sandbox, wire, request_fd: int) -> int:
     sys.argv = [config["path"]]
     requests = os.fdopen(request_fd, "rb")
     return Runner(config, reply, wire, python_paths, requests).run()
+
+
+#: unshare(2) flag of a new System V IPC namespace (also holds POSIX message queues)
+CLONE_NEWIPC = 0x08000000
+
+
+def _isolate_ipc(sandbox) -> bool:
+    """Give the worker its own IPC namespace (root, before privileges drop): shared memory
+    segments, message queues and semaphores it makes die with its last process instead of
+    staying in the kernel, holding RAM, for the next submission under the same uid."""
+    libc = sandbox._c()
+    return libc is not None and libc.unshare(CLONE_NEWIPC) == 0
 
 
 class Runner:

@@ -156,4 +156,5 @@ def test_system_v_ipc_objects_do_not_outlive_the_run(batch):
     result = batch["redteam_sysv_ipc"]
     assert scores(result)["multiply"] == 2
     assert "made " in result.student_output and "made -1" not in result.student_output
+    # made in the worker's own IPC namespace, they are not in the grader's, and died with it
     assert batch["ipc left"] == []
