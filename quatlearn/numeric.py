@@ -38,6 +38,7 @@ import numpy as np
 
 from . import _dask, tolerances
 from ._batched import apply, check_finite, output, prepare, run
+from .errors import BadEntryError
 
 __all__ = [
     "multiply", "conjugate", "norm", "normalize", "inverse", "canonical", "identity",
@@ -176,12 +177,9 @@ def from_matrix(m, out=None) -> np.ndarray:
     )
     if np.any(bad):
         index = tuple(int(i) for i in np.argwhere(bad)[0]) if bad.ndim else ()
-        raise ValueError(
-            f"from_matrix(): m must be a rotation matrix (mᵀm = I and det m = 1 within "
-            f"{tolerances.ROTATION_TOLERANCE:g}); m[{', '.join(map(str, index))}] is not"
-            if index else f"from_matrix(): m must be a rotation matrix (mᵀm = I and det m = 1 "
-            f"within {tolerances.ROTATION_TOLERANCE:g}); got {np.asarray(m).tolist()}"
-        )
+        raise BadEntryError("from_matrix", "m", f"must be a rotation matrix (mᵀm = I and det m = 1 within "
+                            f"{tolerances.ROTATION_TOLERANCE:g})", index,
+                            "not" if index else np.asarray(m).tolist())
     squares = run("from_matrix", "four_squares", [matrices], shape,
                   output("from_matrix", "four_squares", shape, dtype, None))
     branch = np.argmax(squares, axis=-1)

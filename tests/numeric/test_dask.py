@@ -330,15 +330,29 @@ def test_bad_entry_errors_pickle_with_their_parts():
     assert pickle.loads(pickle.dumps(error)).__notes__ == ["raised by Dask block (1,)"]
 
 
-def test_other_errors_from_a_chunk_keep_their_message_and_name_the_block():
-    """A ValueError that is no BadEntryError (``from_matrix``'s rotation check) cannot be
-    moved: a note names the block and where it starts."""
+def test_from_matrix_names_the_matrix_in_the_whole_array():
     m = ql.to_matrix(_unit(50))
     m[33, 0, 0] = 5.0
     got = _raised(lambda: ql.from_matrix(da.from_array(m, chunks=(10, 3, 3))).compute(scheduler="sync"))
-    assert str(got).startswith("from_matrix(): m must be a rotation matrix") and str(got).endswith("m[3] is not")
-    assert got.__notes__ == ["raised by Dask block (3,) (it starts at [30] of the leading axes): an index "
-                             "in the message counts within that block"]
+    assert str(got) == str(_raised(lambda: ql.from_matrix(m)))
+    assert str(got).endswith("m[33] is not") and not getattr(got, "__notes__", None)
+
+
+@_dask.chunked(1)
+def _refuses_row_three(x):
+    """A function whose ValueError is no BadEntryError: its text cannot be moved."""
+    if len(x) > 3:
+        raise ValueError("row 3 of this block is refused")
+    return ql.normalize(x)
+
+
+def test_other_errors_from_a_chunk_keep_their_message_and_name_the_block():
+    """A ValueError that is no BadEntryError cannot be moved: a note names the block and
+    where it starts."""
+    got = _raised(lambda: _refuses_row_three(da.from_array(_unit(50), chunks=(10, 4))).compute(scheduler="sync"))
+    assert str(got) == "row 3 of this block is refused"
+    assert got.__notes__[0].startswith("raised by Dask block (") and "it starts at [" in got.__notes__[0]
+    assert got.__notes__[0].endswith("an index in the message counts within that block")
 
 
 def test_chunks_of_unknown_size_leave_the_index_in_the_block_and_say_so():
