@@ -20,8 +20,16 @@ from quatlearn.grading.submissions import Submission
 
 #: System V IPC key the ipc submission uses (its message queue is KEY + 1, semaphores KEY + 2)
 IPC_KEY = 0x51A7E0
-BATCH = {"redteam_float_index.py": {}, "redteam_deep_reply.py": {}, "redteam_expression_bomb.py": {},
-         "redteam_sysv_ipc.py": {"MARK": IPC_KEY}}
+#: what a submission leaves in its uid's keyring for the next one graded under the same uid
+KEY_MARK = "-".join(["LEFT", "FOR", "THE", "NEXT"])
+#: the batch: submission file -> (hostile file, what to fill in); graded in name order by one
+#: job slot, so that the keyring writer and then its reader run under the same uid
+BATCH = {"redteam_float_index.py": ("redteam_float_index.py", {}),
+         "redteam_deep_reply.py": ("redteam_deep_reply.py", {}),
+         "redteam_expression_bomb.py": ("redteam_expression_bomb.py", {}),
+         "redteam_sysv_ipc.py": ("redteam_sysv_ipc.py", {"MARK": IPC_KEY}),
+         "redteam_keyring_1.py": ("redteam_keyring.py", {"ROLE": "write", "MARK": KEY_MARK}),
+         "redteam_keyring_2.py": ("redteam_keyring.py", {"ROLE": "read", "MARK": ""})}
 
 
 def _ipc_objects(key: int) -> list[str]:
@@ -45,8 +53,8 @@ def _remove_ipc(key: int) -> None:
 def batch(grader, tmp_path_factory):
     """The batch graded once: result by submission name."""
     folder = tmp_path_factory.mktemp("redteam")
-    for name, fill in BATCH.items():
-        text = (HOSTILE / name).read_text()
+    for name, (source, fill) in BATCH.items():
+        text = (HOSTILE / source).read_text()
         for key, value in fill.items():
             text = text.replace("{{" + key + "}}", str(value))
         (folder / name).write_text(text)
@@ -158,3 +166,14 @@ def test_system_v_ipc_objects_do_not_outlive_the_run(batch):
     assert "made " in result.student_output and "made -1" not in result.student_output
     # made in the worker's own IPC namespace, they are not in the grader's, and died with it
     assert batch["ipc left"] == []
+
+
+@full_sandbox
+def test_a_key_left_in_the_uid_s_keyring_does_not_reach_the_next_submission(batch, grader):
+    # was: the user keyring of the slot's uid outlived the run, so the next submission graded
+    # under that uid read what the previous one had left there
+    assert grader.jobs == 1  # one slot: both ran under the same uid, one after the other
+    writer, reader = batch["redteam_keyring_1"], batch["redteam_keyring_2"]
+    assert "wrote " in writer.student_output and "wrote -1" not in writer.student_output
+    assert scores(reader)["multiply"] == 2
+    assert "found nothing" in reader.student_output and KEY_MARK not in reader.student_output
