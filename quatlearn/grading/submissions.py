@@ -9,11 +9,12 @@ from that sub-folder.
 The grader runs as root, so nothing here follows a link or opens anything but a regular
 file: each file is opened with ``O_NOFOLLOW`` (``O_NONBLOCK``, so a FIFO cannot hang the
 grader) relative to its folder's descriptor, checked with ``fstat`` after opening, and read
-up to ``MAX_SUBMISSION`` bytes. A link anywhere in a submission (the path itself, its folder,
-the sub-folder, a helper) or a special file (FIFO, device, socket) refuses the submission
-with the reason: a zero-score result, never the file the link points to. A ``.py`` file is
-decoded the way Python reads source (a BOM or a coding line; UTF-8 otherwise); one that does
-not decode, or that holds NUL bytes, is refused with the reason.
+up to ``MAX_SUBMISSION`` bytes (a folder: all its files together). A link anywhere in a
+submission (the path itself, its folder, the sub-folder, a helper) or a special file (FIFO,
+device, socket) refuses the submission with the reason: a zero-score result, never the file
+the link points to. A ``.py`` file is decoded the way Python reads source (a BOM or a coding
+line; UTF-8 otherwise); one that does not decode, or that holds NUL bytes, is refused with
+the reason.
 
 Names come from students too: ``shown(name)`` is a file name as text (undecodable bytes and
 control characters as backslash escapes), ``report_name(name)`` a short safe file stem for
@@ -337,7 +338,7 @@ def _read_folder(folders: list[_Folder], name: str, template: str) -> Submission
         return Submission("", name, problem=(
             "a helper module may not be called submission.py (the grader runs your main file "
             "under that name); rename it"))
-    helpers = []
+    helpers, total = [], len(data)
     for entry in sources:
         if entry is main or not entry.name.endswith(".py"):
             continue
@@ -347,6 +348,11 @@ def _read_folder(folders: list[_Folder], name: str, template: str) -> Submission
         data, why = folder.read(entry.name)
         if data is None:
             return _refused(name, f"the helper {shown(entry.name)}", why)
+        total += len(data)
+        if total > MAX_SUBMISSION:  # every file is scanned and copied: the cap is for them all
+            return Submission("", name, problem=f"the submission's files are larger than "
+                                                f"{MAX_SUBMISSION // 2**20} MB together; hand in only "
+                                                "the files it needs")
         text, why = python_text(data)
         if why:
             return _refused(name, f"the helper {shown(entry.name)} cannot be read as Python source:", why)

@@ -14,7 +14,7 @@ from pathlib import Path
 import pytest
 from conftest import HOSTILE, full_sandbox, scores
 
-from quatlearn.grading import _wire, scan
+from quatlearn.grading import _wire, scan, submissions
 from quatlearn.grading.run import Limits, Request, run_submission
 from quatlearn.grading.submissions import Submission
 
@@ -177,3 +177,21 @@ def test_a_key_left_in_the_uid_s_keyring_does_not_reach_the_next_submission(batc
     assert "wrote " in writer.student_output and "wrote -1" not in writer.student_output
     assert scores(reader)["multiply"] == 2
     assert "found nothing" in reader.student_output and KEY_MARK not in reader.student_output
+
+
+# -- the grading process's own time -------------------------------------------------------------------
+
+
+def test_a_folder_whose_files_are_too_large_together_is_refused_before_any_scan(grader, tmp_path):
+    # was: each file was capped (2 MB) but not their sum: 64 helpers of 2 MB each cost the
+    # grading process itself about 17 s of static scan per file, some 18 minutes in all
+    folder = tmp_path / "carol"
+    folder.mkdir()
+    (folder / "student.py").write_text("from helper_0 import multiply\n")
+    filler = "x = 1\n" * (1024 * 1024 // 6)
+    for number in range(3):
+        (folder / f"helper_{number}.py").write_text(filler)
+    assert submissions.load_submission(folder).problem == (
+        "the submission's files are larger than 2 MB together; hand in only the files it needs")
+    result = grader.grade(folder)
+    assert result.score == 0 and "larger than 2 MB together" in result.output
