@@ -46,6 +46,8 @@ def show(value) -> str:
     if isinstance(value, _wire.Expr):
         return "<sympy expression>"
     if isinstance(value, _wire.Message):
+        if _count(value) > SHOWN_ENTRIES:
+            return f"<{value.type_name} message of {len(value.fields)} fields>"
         return f"{value.type_name}({', '.join(f'{k}={show(v)}' for k, v in value.fields.items())})"
     try:
         return repr(value)[:200]
@@ -56,6 +58,8 @@ def show(value) -> str:
 def _count(value) -> int:
     if isinstance(value, (tuple, list)):
         return sum(_count(v) for v in value)
+    if isinstance(value, _wire.Message):
+        return sum(_count(v) for v in value.fields.values())
     return 1
 
 

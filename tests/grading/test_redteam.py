@@ -14,7 +14,7 @@ from pathlib import Path
 import pytest
 from conftest import HOSTILE, full_sandbox, scores
 
-from quatlearn.grading import _wire, scan, submissions
+from quatlearn.grading import _wire, messages, scan, submissions
 from quatlearn.grading.run import Limits, Request, run_submission
 from quatlearn.grading.submissions import Submission
 
@@ -195,3 +195,15 @@ def test_a_folder_whose_files_are_too_large_together_is_refused_before_any_scan(
         "the submission's files are larger than 2 MB together; hand in only the files it needs")
     result = grader.grade(folder)
     assert result.score == 0 and "larger than 2 MB together" in result.output
+
+
+def test_a_forged_message_object_wide_and_deep_is_shown_in_a_line():
+    # was: show() wrote every field of every nested object: 32 fields, 3 levels deep, was
+    # 300 KB of report text per failing case
+    leaf = {"t": "float", "v": 1.0}
+    for _ in range(3):
+        leaf = {"t": "object", "type": "geometry_msgs.Pose", "fields": {f"f{i}": leaf for i in range(32)}}
+    value = _wire.decode(leaf)
+    assert messages.show(value) == "<geometry_msgs.Pose message of 32 fields>"
+    small = _wire.decode({"t": "object", "type": "Point", "fields": {"x": {"t": "float", "v": 0.5}}})
+    assert messages.show(small) == "Point(x=0.5)"
