@@ -38,6 +38,8 @@ __all__ = ["HEADER", "Roster", "draw", "embedded", "personalise", "read_roster",
 HEADER = "# quatlearn variant: "
 _PLACEHOLDER = re.compile(r"\{\{\s*([A-Za-z_][A-Za-z0-9_]*)\s*\}\}")
 _HEADER_LINE = re.compile(r"^# quatlearn variant: (\{.*\})\s*$", re.MULTILINE)
+#: the longest variant header read back (the one ``personalise`` writes is far shorter)
+_HEADER_CHARS = 20_000
 #: column names a roster's student id may have (compared case-insensitively), in order
 ID_COLUMNS = ("id", "student id", "student_id", "sis user id", "sis_user_id", "username",
               "login", "email")
@@ -92,15 +94,18 @@ def embedded(source: str) -> dict | None:
     """``{"student": …, "values": {…}}`` from a file's variant header, or None (no header or a
     header that is not the JSON object ``personalise`` writes)."""
     match = _HEADER_LINE.search(source)
-    if not match:
+    if not match or len(match.group(1)) > _HEADER_CHARS:
         return None
     try:
         data = json.loads(match.group(1))
-    except ValueError:
+        if not (isinstance(data, dict) and isinstance(data.get("values"), dict)):
+            return None
+        for value in data["values"].values():
+            literal(value)  # numbers, text and lists of them, as ``draw`` gives
+    except (ValueError, RecursionError, GradingError):  # the header comes from the student
         return None
-    if not (isinstance(data, dict) and isinstance(data.get("values"), dict)):
-        return None
-    return {"student": str(data.get("student", "")), "values": data["values"]}
+    student = data.get("student", "")
+    return {"student": student[:200] if isinstance(student, str) else "", "values": data["values"]}
 
 
 def draw(module, secret, set_name: str, identity: str) -> dict:

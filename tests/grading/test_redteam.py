@@ -12,10 +12,12 @@ import subprocess
 from pathlib import Path
 
 import pytest
-from conftest import HOSTILE, full_sandbox, scores
+from conftest import HERE, HOSTILE, full_sandbox, scores
 
-from quatlearn.grading import _wire, messages, scan, submissions
+from quatlearn.grading import _wire, messages, scan, sets, submissions, variants
+from quatlearn.grading.grade import Grader, Options
 from quatlearn.grading.run import Limits, Request, run_submission
+from quatlearn.grading.secret import Secret
 from quatlearn.grading.submissions import Submission
 
 #: System V IPC key the ipc submission uses (its message queue is KEY + 1, semaphores KEY + 2)
@@ -207,3 +209,21 @@ def test_a_forged_message_object_wide_and_deep_is_shown_in_a_line():
     assert messages.show(value) == "<geometry_msgs.Pose message of 32 fields>"
     small = _wire.decode({"t": "object", "type": "Point", "fields": {"x": {"t": "float", "v": 0.5}}})
     assert messages.show(small) == "Point(x=0.5)"
+
+
+def test_a_variant_header_built_to_break_its_parser_is_ignored(tmp_path):
+    # was: a header holding 100,000 nested brackets raised RecursionError from the JSON parser
+    # and stopped grading; now it counts as no header: graded on the student's own numbers
+    variant_set = sets.find_set(str(HERE / "sets" / "variant"))
+    secret = Secret(b"a course secret", "test")
+    solution = variants.personalise((variant_set.path / "solution.py").read_text(), "dana",
+                                    variant_set.variant_values(secret, "dana"))
+    bomb = variants.HEADER + '{"student": "eve", "values": {"axis": ' + "[" * 100_000 + "]" * 100_000 + "}}"
+    path = tmp_path / "dana.py"
+    path.write_text("".join(bomb + "\n" if line.startswith(variants.HEADER) else line
+                            for line in solution.splitlines(keepends=True)))
+    assert variants.embedded(path.read_text()) is None
+    with Grader(variant_set, Options(timeout=2, secret=secret)) as variant_grader:
+        result = variant_grader.grade(path, identity="dana")
+    assert not result.grader_error and result.score == result.max_score
+    assert not any("variant-mismatch" in c.flags for c in result.checks)
