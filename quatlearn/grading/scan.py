@@ -12,9 +12,13 @@ from __future__ import annotations
 
 import ast
 import re
+from collections import deque
 
 __all__ = ["outermost", "runtime_uses", "scan_files", "scan_reference_use"]
 
+#: rounds of following calls between a submission's files; a chain still growing after them
+#: was built to outlast the scan, and taints the whole submission
+MAX_ROUNDS = 16
 #: a string that names quatlearn code: a dotted module name, or a path into the package
 _NAMES = re.compile(r"quatlearn(\.[A-Za-z_]\w*)*")
 
@@ -60,9 +64,13 @@ def scan_files(files, allow=(), forbid=(), forbid_attributes=()) -> list[dict]:
     found = {name: _dedupe(_direct(tree, tuple(allow), tuple(forbid), tuple(forbid_attributes)))
              for name, tree in trees.items()}
     found = {name: _spread(trees[name], uses) for name, uses in found.items()}
-    changed = True
+    changed, rounds = True, 0
     while changed:
-        changed = False
+        changed, rounds = False, rounds + 1
+        if rounds > MAX_ROUNDS:  # a chain of calls between files built to outlast the scan
+            first = next(use for uses in found.values() for use in uses)
+            found[next(iter(trees))].append({**first, "function": None})
+            break
         tainted = {name: {u["function"] for u in uses} for name, uses in found.items() if uses}
         for name, tree in trees.items():
             known = {(u["name"], u["function"]) for u in found[name]}
@@ -216,22 +224,27 @@ def _owners(tree) -> dict:
 
 
 def _spread(tree, uses: list[dict]) -> list[dict]:
-    """Add a use for every function that (transitively) calls a tainted function."""
-    calls = {}
+    """Add a use for every function that (transitively) calls a tainted function: one walk
+    of the call graph from the tainted functions, breadth first, each caller taking the use
+    of the function the taint reached it through (linear in the calls: a chain of 60,000
+    functions must not cost the grader hours)."""
+    callers: dict[str, list[str]] = {}
     for top in tree.body:
         if isinstance(top, (ast.FunctionDef, ast.AsyncFunctionDef)):
-            calls[top.name] = {n.id for n in ast.walk(top) if isinstance(n, ast.Name)}
-    tainted = {u["function"] for u in uses if u["function"]}
-    changed = True
-    while changed:
-        changed = False
-        for function, names in calls.items():
-            if function not in tainted and names & tainted:
-                tainted.add(function)
-                via = next(iter(sorted(names & tainted)))
-                first = next(u for u in uses if u["function"] == via)
-                uses.append({**first, "function": function})
-                changed = True
+            for name in sorted({n.id for n in ast.walk(top) if isinstance(n, ast.Name)}):
+                callers.setdefault(name, []).append(top.name)
+    first: dict[str, dict] = {}
+    for use in uses:
+        if use["function"]:
+            first.setdefault(use["function"], use)
+    todo = deque(sorted(first))
+    while todo:
+        via = todo.popleft()
+        for function in callers.get(via, ()):
+            if function not in first:
+                first[function] = {**first[via], "function": function}
+                uses.append(first[function])
+                todo.append(function)
     return uses
 
 

@@ -227,3 +227,27 @@ def test_a_variant_header_built_to_break_its_parser_is_ignored(tmp_path):
         result = variant_grader.grade(path, identity="dana")
     assert not result.grader_error and result.score == result.max_score
     assert not any("variant-mismatch" in c.flags for c in result.checks)
+
+
+def test_a_long_chain_of_calls_is_followed_to_its_head():
+    # was: each tainted function was found by a pass over all of them, so a chain of 60,000
+    # functions (2 MB) down to one reference call cost the grading process hours
+    count = 5_000
+    source = "import quatlearn.scalar as s\n" + "".join(
+        f"def f{i}(a):\n    return f{i + 1}(a)\n" for i in range(count)) + f"def f{count}(a):\n    return s.norm(a)\n"
+    uses = scan.scan_files([("submission", source)])
+    assert {u["function"] for u in uses if u["function"]} >= {"f0", f"f{count // 2}", f"f{count}"}
+
+
+def test_a_chain_between_files_longer_than_the_scan_follows_withholds_all_credit():
+    # was: each round of following calls between files went one hop, so a chain going back
+    # and forth between two files cost a walk of every file per hop
+    hops = 2 * scan.MAX_ROUNDS
+    main = "from helper import " + ", ".join(f"g{i}" for i in range(hops)) + "\n" + "".join(
+        f"def f{i}(a):\n    return g{i}(a)\n" for i in range(hops))
+    helper = ("import quatlearn.scalar as s\nfrom submission import " + ", ".join(f"f{i}" for i in range(1, hops))
+              + "\n" + "".join(f"def g{i}(a):\n    return f{i + 1}(a)\n" for i in range(hops - 1))
+              + f"def g{hops - 1}(a):\n    return s.norm(a)\n")
+    uses = scan.scan_files([("submission", main), ("helper", helper)])
+    assert {"name": "quatlearn.scalar", "function": None, "file": "submission"}.items() <= next(
+        u for u in uses if u["function"] is None and u["file"] == "submission").items()
