@@ -18,7 +18,7 @@ __all__ = ["outermost", "runtime_uses", "scan_files", "scan_reference_use"]
 
 #: rounds of following calls between a submission's files; a chain still growing after them
 #: was built to outlast the scan, and taints the whole submission
-MAX_ROUNDS = 16
+MAX_ROUNDS = 8
 #: a string that names quatlearn code: a dotted module name, or a path into the package
 _NAMES = re.compile(r"quatlearn(\.[A-Za-z_]\w*)*")
 
