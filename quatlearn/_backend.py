@@ -8,7 +8,8 @@ where neither is writable the kernel is compiled without a cache instead of fail
 
 Each generated kernel is one ``prange`` loop, compiled twice: batches of at least
 :data:`PARALLEL_THRESHOLD` rows use it compiled with ``parallel=True``; smaller ones the
-same source compiled serially (``prange`` is then ``range``), whose call overhead is lower.
+same source compiled serially (``prange`` is then ``range``), whose call overhead is lower;
+each under a name of its own, so that numba's disk cache keeps them apart.
 Kernels keep strict IEEE arithmetic (no fast-math, no fused multiply-add), so every
 target rounds the same way: the batched product of two unit-basis quaternions is exact,
 as it is in Python and C. The one exception is sin/cos: the kernels evaluate them as
@@ -23,7 +24,7 @@ from __future__ import annotations
 
 import os
 from functools import lru_cache
-from types import ModuleType
+from types import FunctionType, ModuleType
 
 #: rows from which the parallel kernels pay for their thread start-up (measured in benchmarks/)
 PARALLEL_THRESHOLD = 20_000
@@ -64,9 +65,22 @@ def numba_kernel(function: str, parallel: bool):
 
     from ._generated import batched_numba
 
-    source = getattr(batched_numba, function)
+    source = _variant(getattr(batched_numba, function), "parallel" if parallel else "serial")
     options = {"parallel": parallel, "error_model": "numpy"}
     try:
         return numba.njit(cache=True, **options)(source)
     except RuntimeError:  # numba found no writable cache directory
         return numba.njit(cache=False, **options)(source)
+
+
+def _variant(function: FunctionType, variant: str) -> FunctionType:
+    """``function`` under the qualified name ``<name>.<variant>``. Numba's on-disk cache
+    names its files by qualified name and keys them by signature and CPU, not by options
+    such as ``parallel`` (numba issue 6845): the serial and the parallel compilation of one
+    function would share a cache entry, and whichever was cached first would serve both —
+    a parallel call running on one thread, or a small call paying for a thread launch."""
+    copy = FunctionType(function.__code__, function.__globals__, function.__name__,
+                        function.__defaults__, function.__closure__)
+    copy.__qualname__ = f"{function.__qualname__}.{variant}"
+    copy.__doc__, copy.__module__ = function.__doc__, function.__module__
+    return copy

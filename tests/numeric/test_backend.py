@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import subprocess
 import sys
 
@@ -12,6 +13,8 @@ from quatlearn import _backend
 
 def test_kernels_compile_without_a_cache_where_nothing_is_writable(monkeypatch):
     import numba
+
+    from quatlearn._generated import batched_numba  # noqa: F401 - its own helpers' njit, before the patch
 
     calls = []
     real_njit = numba.njit
@@ -52,3 +55,27 @@ def test_a_second_process_loads_compiled_kernels_from_the_disk_cache():
 
     hits_and_misses()  # compiles (or loads) and stores in the cache
     assert hits_and_misses() == [1, 0], "the second process compiled again"
+
+
+def test_the_serial_and_the_parallel_kernel_never_share_a_cache_entry(tmp_path):
+    """Numba keys its disk cache by function name, signature and CPU, not by ``parallel=``:
+    compiled under one name, the variant cached first would serve the other (a parallel call
+    at N = 1e7 ran on one thread, 1.8× slower). Each variant must miss the other's entry and
+    then hit its own, in fresh processes sharing one cache folder."""
+    code = (
+        "import sys, numpy as np\n"
+        "from quatlearn import _backend\n"
+        "kernel = _backend.numba_kernel('conjugate', sys.argv[1] == 'parallel')\n"
+        "kernel(np.arange(8.0), np.empty(8))\n"
+        "print(sum(kernel.stats.cache_hits.values()), sum(kernel.stats.cache_misses.values()))"
+    )
+    environment = {**os.environ, "NUMBA_CACHE_DIR": str(tmp_path)}
+
+    def hits_and_misses(variant):
+        printed = subprocess.run([sys.executable, "-c", code, variant], capture_output=True, text=True,
+                                 check=True, env=environment).stdout
+        return [int(n) for n in printed.split()]
+
+    assert hits_and_misses("serial") == [0, 1]  # an empty cache: compiled and stored
+    assert hits_and_misses("parallel") == [0, 1], "the parallel kernel loaded the serial one"
+    assert hits_and_misses("serial") == [1, 0] and hits_and_misses("parallel") == [1, 0]
