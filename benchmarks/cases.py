@@ -23,12 +23,17 @@ DOUBLE = 8
 
 @dataclass(frozen=True)
 class Operation:
-    """A batched operation and the bytes one element must move (reads + writes)."""
+    """A batched operation: the doubles one element reads from each input, the doubles it
+    writes, and so the bytes it must move."""
 
     name: str
-    reads: int
+    inputs: tuple[int, ...]
     writes: int
     quaternion_result: bool
+
+    @property
+    def reads(self) -> int:
+        return sum(self.inputs)
 
     @property
     def bytes_per_element(self) -> int:
@@ -38,12 +43,12 @@ class Operation:
 OPERATIONS = {
     op.name: op
     for op in (
-        Operation("product", reads=8, writes=4, quaternion_result=True),
-        Operation("rotate", reads=7, writes=3, quaternion_result=False),
-        Operation("to_matrix", reads=4, writes=9, quaternion_result=False),
-        Operation("from_rpy", reads=3, writes=4, quaternion_result=True),
-        Operation("conjugate", reads=4, writes=4, quaternion_result=True),
-        Operation("normalize", reads=4, writes=4, quaternion_result=True),
+        Operation("product", inputs=(4, 4), writes=4, quaternion_result=True),
+        Operation("rotate", inputs=(4, 3), writes=3, quaternion_result=False),
+        Operation("to_matrix", inputs=(4,), writes=9, quaternion_result=False),
+        Operation("from_rpy", inputs=(1, 1, 1), writes=4, quaternion_result=True),
+        Operation("conjugate", inputs=(4,), writes=4, quaternion_result=True),
+        Operation("normalize", inputs=(4,), writes=4, quaternion_result=True),
     )
 }
 

@@ -114,12 +114,24 @@ def _bandwidth(results: dict) -> list[str]:
         ),
         "",
     ]
+    floors = results.get("traffic", {})
+    found = floors.get("ops", {})
     rows = [
-        [op.name, str(op.bytes_per_element), f"{limit_ns(op.name, gb):.3g}"]
+        [op.name, str(op.bytes_per_element), f"{limit_ns(op.name, gb):.3g}",
+         f"{found[op.name]['ns_per_element']:.3g}" if op.name in found else "—"]
         for op in OPERATIONS.values()
         if op.name in results["ops"]
     ]
-    return lines + _table(["operation", "bytes/element", "limit ns/element"], rows)
+    header = ["operation", "bytes/element", "limit ns/element", "traffic floor ns/element"]
+    notes = [""]
+    if found:
+        notes.append(
+            f"Traffic floor (`traffic.py`, N = {size_label(floors['n'])}, median): a kernel built like the "
+            "generated ones that loads every input component and stores every output, with no "
+            "arithmetic — what this machine gives that pattern of loads and stores.")
+    elif "error" in floors:
+        notes.append(f"Traffic floors: {floors['error']}")
+    return lines + _table(header, rows) + notes
 
 
 def _batched(results: dict) -> list[str]:

@@ -3,8 +3,10 @@
     python benchmarks/run.py [--quick] [--out benchmarks/RESULTS.md] [--json FILE]
 
 Measures the STREAM triad bandwidth, then batched float64 operations for quatlearn
-(numba and numpy backends, with ``out=`` and allocating) and every peer, single
-quaternion calls, import time and the first batched call; writes a Markdown report
+(numba and numpy backends, with ``out=`` and allocating) and every peer, the traffic
+floors of the bandwidth-bound operations (``traffic.py``: their loads and stores without
+the arithmetic), single quaternion calls, import time and the first batched call;
+writes a Markdown report
 and prints it, with PASS / MISS for each goal (`targets.py`). Each measurement runs
 in its own fresh process (``worker.py``), with OPENBLAS_CORETYPE / OPENBLAS_L2_SIZE
 removed from that process's environment. A full run takes a few minutes on 2 cores;
@@ -36,7 +38,7 @@ from dask_cluster import stored_results as dask_results
 from peers import PEERS
 from report import render
 from scalar import LIBRARIES, SCALAR_OPS
-from targets import batched_targets, scalar_targets, small_batch_targets, startup_targets
+from targets import BANDWIDTH_GOALS, batched_targets, scalar_targets, small_batch_targets, startup_targets
 
 BACKENDS = ("numba", "numpy")
 
@@ -223,6 +225,17 @@ def measure(args: argparse.Namespace, profile: Profile, started: float) -> dict:
         _log("memory bandwidth (STREAM triad), again", started)
         triads.append(_bandwidth(args, profile, env))
 
+    floors = [op for op in BANDWIDTH_GOALS if op in args.ops]
+    if floors and args.backends and not args.no_numba_bandwidth:  # the floors are numba kernels
+        _log("traffic floors: the same loads and stores, no arithmetic", started)
+        largest = max(profile.sizes)
+        try:
+            results["traffic"] = {"n": largest, "ops": _worker(
+                "traffic", {"n": largest, "repeats": profile.bandwidth_repeats, "ops": floors}, env,
+                args.wait_idle)}
+        except RuntimeError as problem:
+            results["traffic"] = {"error": f"traffic floors failed: {problem}"}
+
     _log("one quaternion per call", started)
     libraries = [name for name in LIBRARIES if name == "quatlearn.scalar" or name in args.peers]
     results["scalar"] = _worker(
@@ -257,7 +270,7 @@ def measure(args: argparse.Namespace, profile: Profile, started: float) -> dict:
 def check_targets(results: dict) -> list[dict]:
     gb = results["bandwidth"]["gb_per_s"]
     found = (
-        batched_targets(results["batched"], gb, [p for p in PEERS])
+        batched_targets(results["batched"], gb, [p for p in PEERS], results.get("traffic"))
         + small_batch_targets(results["batched"], [p for p in PEERS], results["ops"])
         + scalar_targets(results["scalar"])
         + startup_targets(results["imports"], results["first_call"])

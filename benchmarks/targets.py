@@ -73,18 +73,21 @@ def _fmt(ns: float | None) -> str:
     return "—" if ns is None else f"{ns:.3g} ns"
 
 
-def batched_targets(rows: list[dict], gb_per_s: float, peers: list[str]) -> list[Target]:
-    """Bandwidth ratios at N = 1e7 and from_rpy's speed-up over plain NumPy."""
+def batched_targets(rows: list[dict], gb_per_s: float, peers: list[str],
+                    traffic: dict | None = None) -> list[Target]:
+    """Bandwidth ratios at N = 1e7 and from_rpy's speed-up over plain NumPy; ``traffic``
+    (``traffic.measure`` at its ``n``) adds each operation's traffic floor to its rows."""
     b = _Batched(rows)
     out, allocating = f"quatlearn[{DEFAULT_BACKEND}] out=", f"quatlearn[{DEFAULT_BACKEND}]"
     big = BIG_N if BIG_N in b.sizes else (max(b.sizes) if b.sizes else BIG_N)
     at = f"N={size_label(big)}" + ("" if big == BIG_N else " (no 1e7 in this run: indicative)")
+    floors = traffic["ops"] if traffic and traffic.get("n") == big else {}
     targets = []
     for op, bounds in BANDWIDTH_GOALS.items():
         limit = limit_ns(op, gb_per_s)
         for name, bound in zip((out, allocating), bounds):
             title = f"{op} {at}, {'out=' if name == out else 'allocating'}"
-            targets.append(_ratio_target(b, title, name, op, big, limit, bound))
+            targets.append(_ratio_target(b, title, name, op, big, limit, bound, floors.get(op)))
     limit = limit_ns("from_rpy", gb_per_s)
     targets.append(_ratio_target(b, f"from_rpy {at}, allocating", allocating, "from_rpy", big, limit,
                                  RPY_RATIO))
@@ -101,14 +104,16 @@ def batched_targets(rows: list[dict], gb_per_s: float, peers: list[str]) -> list
 
 
 def _ratio_target(b: _Batched, title: str, name: str, op: str, n: int, limit: float,
-                  bound: float) -> Target:
+                  bound: float, floor: dict | None = None) -> Target:
     goal = f"≤ {bound}× bandwidth limit"
     ns = b.get(name, op, n)
     if ns is None:
         return Target(title, goal, "not measured", "n/a")
     best = b.best(name, op, n) or ns
-    return Target(title, goal, f"{ns / limit:.2f}× ({_fmt(ns)}; fastest repeat {best / limit:.2f}×; "
-                  f"limit {limit:.3g} ns)", _status(ns / limit <= bound))
+    measured = f"{ns / limit:.2f}× ({_fmt(ns)}; fastest repeat {best / limit:.2f}×; limit {limit:.3g} ns"
+    if floor:  # the same loads and stores without arithmetic: what the machine gives this pattern
+        measured += f"; traffic floor {_fmt(floor['ns_per_element'])}, {ns / floor['ns_per_element']:.2f}× it"
+    return Target(title, goal, measured + ")", _status(ns / limit <= bound))
 
 
 def small_batch_targets(rows: list[dict], peers: list[str], ops: list[str]) -> list[Target]:

@@ -64,7 +64,13 @@ def scalar(libraries: list[str], ops: list[str], budget: dict) -> dict:
     return {"rows": [asdict(r) for r in s.measure(libraries, ops, Budget(**budget))]}
 
 
-TASKS = {"bandwidth": bandwidth, "batched": batched, "scalar": scalar}
+def traffic(n: int, repeats: int, ops: list[str]) -> dict:
+    import traffic as t
+
+    return t.measure(n, repeats, ops)
+
+
+TASKS = {"bandwidth": bandwidth, "batched": batched, "scalar": scalar, "traffic": traffic}
 
 
 def main(argv: list[str]) -> int:

@@ -14,6 +14,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -126,3 +127,25 @@ def test_targets_each_have_a_verdict(run):
     assert len(names) == len(set(names)) >= 15
     assert {t["status"] for t in results["targets"]} <= {"PASS", "MISS", "n/a"}
     assert results["bandwidth"]["gb_per_s"] > 0
+
+
+def test_traffic_floors_load_every_input_and_store_every_output():
+    """Each floor kernel stores, per row, sums that use every loaded component exactly once
+    (none can be dropped by the compiler), across block boundaries and a ragged last block."""
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    import traffic
+    from cases import OPERATIONS
+
+    rows = 2 * traffic.BLOCK + 5
+    rng = np.random.default_rng(1)
+    for op in ("product", "rotate", "to_matrix"):
+        inputs, writes = OPERATIONS[op].inputs, OPERATIONS[op].writes
+        arrays = [rng.integers(-50, 50, size=(rows, width)).astype(float) for width in inputs]
+        out = np.full(rows * writes, np.nan)
+        traffic._compiled(op)(*[a.ravel() for a in arrays], out)
+        loads = np.concatenate(arrays, axis=1)
+        expected = (np.stack([loads[:, k::writes].sum(axis=1) for k in range(writes)], axis=1)
+                    if loads.shape[1] >= writes else loads[:, np.arange(writes) % loads.shape[1]])
+        assert np.array_equal(out.reshape(rows, writes), expected), op
+        used = sorted(int(n) for n in re.findall(r"x(\d+)", traffic.floor_source(inputs, writes).split("for i in")[1]))
+        assert set(used) == set(range(sum(inputs))), op
