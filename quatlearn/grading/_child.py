@@ -216,7 +216,7 @@ def _kill_leftovers(uid, sandbox) -> int:
             try:
                 os.setresuid(uid, uid, uid)
                 os.kill(-1, signal.SIGKILL)
-                _clear_keyrings(sandbox)
+                sandbox.clear_keyrings()
             finally:
                 os._exit(0)
         os.waitpid(helper, 0)
@@ -288,10 +288,10 @@ def _worker(config: dict, reply, sandbox, wire, request_fd: int) -> int:
     if uid is not None:
         if config.get("isolate_network", True):
             sandbox.isolate_network()
-        _isolate_ipc(sandbox)
+        sandbox.isolate_ipc()
         sandbox.apply_limits(limits, processes=True)
         sandbox.drop_privileges(uid, uid)
-        _clear_keyrings(sandbox)  # what an earlier run under this uid left, if it outlived a grader
+        sandbox.clear_keyrings()  # what an earlier run under this uid left, if it outlived a grader
     elif config.get("apply_limits", True):
         sandbox.apply_limits(limits, processes=False)
     os.chdir(config["scratch"])
@@ -303,32 +303,6 @@ def _worker(config: dict, reply, sandbox, wire, request_fd: int) -> int:
     sys.argv = [config["path"]]
     requests = os.fdopen(request_fd, "rb")
     return Runner(config, reply, wire, python_paths, requests).run()
-
-
-#: unshare(2) flag of a new System V IPC namespace (also holds POSIX message queues)
-CLONE_NEWIPC = 0x08000000
-
-
-def _isolate_ipc(sandbox) -> bool:
-    """Give the worker its own IPC namespace (root, before privileges drop): shared memory
-    segments, message queues and semaphores it makes die with its last process instead of
-    staying in the kernel, holding RAM, for the next submission under the same uid."""
-    libc = sandbox._c()
-    return libc is not None and libc.unshare(CLONE_NEWIPC) == 0
-
-
-#: keyctl(2)'s system call number per machine (the C library has no wrapper for it)
-_KEYCTL = {"x86_64": 250, "aarch64": 219, "riscv64": 219}
-KEYCTL_CLEAR, KEY_SPEC_USER_KEYRING, KEY_SPEC_USER_SESSION_KEYRING = 7, -4, -5
-
-
-def _clear_keyrings(sandbox) -> None:
-    """Empty the user keyrings of this process's uid: kernel objects that outlive its
-    processes, so a key one submission leaves would reach the next one graded under the uid."""
-    libc, number = sandbox._c(), _KEYCTL.get(os.uname().machine)
-    if libc is not None and number is not None:
-        for keyring in (KEY_SPEC_USER_KEYRING, KEY_SPEC_USER_SESSION_KEYRING):
-            libc.syscall(number, KEYCTL_CLEAR, keyring)
 
 
 class Runner:

@@ -45,6 +45,8 @@ __all__ = [
     "describe",
     "die_with_parent",
     "drop_privileges",
+    "clear_keyrings",
+    "isolate_ipc",
     "isolate_network",
     "kill_pids",
     "mode",
@@ -64,6 +66,10 @@ PR_SET_PDEATHSIG = 1
 PR_SET_CHILD_SUBREAPER = 36
 PR_SET_NO_NEW_PRIVS = 38
 CLONE_NEWNET = 0x40000000
+CLONE_NEWIPC = 0x08000000
+#: keyctl(2)'s system call number per machine (the C library has no wrapper for it)
+_KEYCTL = {"x86_64": 250, "aarch64": 219, "riscv64": 219}
+KEYCTL_CLEAR, KEY_SPEC_USER_KEYRING, KEY_SPEC_USER_SESSION_KEYRING = 7, -4, -5
 
 #: first uid the grader's job slots lease (see ``slot_uid``); override with
 #: ``QUATLEARN_SANDBOX_UID``. Below 65534 so that it is mapped in the usual container userns.
@@ -313,6 +319,23 @@ def isolate_network() -> bool:
     """Move into a new, empty network namespace (needs root; best effort)."""
     libc = _c()
     return libc is not None and libc.unshare(CLONE_NEWNET) == 0
+
+
+def isolate_ipc() -> bool:
+    """Move into a new System V IPC namespace (needs root; best effort): the shared memory
+    segments, message queues and semaphores made in it die with its last process instead of
+    staying in the kernel (holding RAM) for whoever next runs under the same uid."""
+    libc = _c()
+    return libc is not None and libc.unshare(CLONE_NEWIPC) == 0
+
+
+def clear_keyrings() -> None:
+    """Empty the user keyrings of this process's uid: kernel objects that outlive its
+    processes, so a key one run leaves would reach the next run under the uid."""
+    libc, number = _c(), _KEYCTL.get(os.uname().machine) if hasattr(os, "uname") else None
+    if libc is not None and number is not None:
+        for keyring in (KEY_SPEC_USER_KEYRING, KEY_SPEC_USER_SESSION_KEYRING):
+            libc.syscall(number, KEYCTL_CLEAR, keyring)
 
 
 def apply_limits(limits: Limits, *, processes: bool) -> None:

@@ -40,8 +40,18 @@ __all__ = ["CaseResult", "Limits", "Reply", "Request", "RunOutcome", "child_env"
 
 #: bytes of printed output kept per submission (the rest is counted, not stored)
 OUTPUT_CAP = 64 * 1024
-#: bytes of reply data accepted per child before the grader stops reading it
-REPLY_CAP = 64 * 1024 * 1024
+#: bytes of replies accepted per submission (all its children) before the grader stops reading
+#: them: what parsing replies costs the grader grows with them (the built-in sets' largest
+#: answer is under 0.5 MB); a child started after one ran out still gets CHILD_MINIMUM
+REPLY_CAP = 16 * 1024 * 1024
+#: JSON objects and lists (``{``, ``[``) accepted per submission, counted before parsing: each
+#: costs the grader some 60 bytes, so a reply of empty ones would cost 30 times its size
+CONTAINER_CAP = 500_000
+#: the share of both caps every child gets, whatever the ones before it sent
+CHILD_MINIMUM = 1 / 16
+#: reply lines per child that are not the answer the grader waits for (forged, repeated or not
+#: JSON) before it stops reading; the runner itself never writes one
+STRAY_LINES = 100
 #: libraries imported in the child before privileges drop (and before the import deadline)
 PRELOAD = ("numpy", "numpy.linalg", "numpy.random", "sympy")
 #: seconds a child may take to start and preload (no student code runs yet: the grader's own
@@ -162,7 +172,7 @@ def run_submission(
     try:
         path = _prepare_scratch(scratch, submission, uid)
         helpers = [os.path.splitext(os.path.basename(name))[0] for name, _ in submission.extra_files]
-        collected = _Output()
+        collected, budget = _Output(), _Budget()
         first = 0
         while first < len(requests):
             config = {
@@ -180,7 +190,7 @@ def run_submission(
                 json.dump(config, handle)
             answered = _announce(on_answer, requests, first) if on_answer else None
             step = _Child(config_path, scratch, collected, limits.timeout, zygote, answered,
-                          [r.to_json() for r in requests[first:]]).run()
+                          [r.to_json() for r in requests[first:]], budget).run()
             outcome.children += 1
             outcome.descendants_killed += step.status.get("descendants_killed", 0)
             next_first = _absorb(step, first, outcome, requests, limits, submission)
@@ -202,7 +212,7 @@ def _announce(on_answer, requests: list[Request], first: int):
     """A child's "done" message -> ``on_answer(index, decoded reply)``."""
     def answered(message: dict) -> None:
         index = message.get("i")
-        if isinstance(index, int) and 0 <= index < len(requests) - first:
+        if type(index) is int and 0 <= index < len(requests) - first:
             on_answer(first + index, Reply(_decode_results(message.get("results"), requests[first + index])))
     return answered
 
@@ -298,6 +308,35 @@ class _Output:
         return text
 
 
+class _Budget:
+    """What the children of one submission may still send on the answer channel, in all."""
+
+    def __init__(self):
+        self.bytes, self.containers = REPLY_CAP, CONTAINER_CAP
+
+    def share(self) -> tuple[int, int]:
+        """What the next child may send: what is left, and never less than CHILD_MINIMUM."""
+        return (max(self.bytes, int(REPLY_CAP * CHILD_MINIMUM)),
+                max(self.containers, int(CONTAINER_CAP * CHILD_MINIMUM)))
+
+
+class _LineBuffer:
+    """Reply bytes split into lines, each byte searched for a line end once (a line of
+    megabytes arriving in 64 KB chunks is not searched again from its start each time)."""
+
+    def __init__(self):
+        self.data, self.searched = bytearray(), 0
+
+    def add(self, chunk: bytes):
+        self.data += chunk
+        while (end := self.data.find(b"\n", self.searched)) >= 0:
+            line = bytes(self.data[:end])
+            del self.data[: end + 1]
+            self.searched = 0
+            yield line
+        self.searched = len(self.data)
+
+
 @dataclass
 class _Step:
     messages: list[dict]
@@ -321,10 +360,11 @@ class _Child:
 
     def __init__(self, config_path: str, scratch: str, output: _Output, timeout: float,
                  zygote: _spawn.Zygote | None, answered: Callable[[dict], None] | None = None,
-                 requests: list[dict] = ()):
+                 requests: list[dict] = (), budget: _Budget | None = None):
         self.config_path, self.scratch, self.output, self.timeout = config_path, scratch, output, timeout
         self.zygote, self.answered = zygote, answered
         self.requests = list(requests)
+        self.budget = budget or _Budget()
 
     def run(self) -> _Step:
         env = {**child_env(self.scratch), "PATH": os.environ.get("PATH", "/usr/bin:/bin")}
@@ -335,10 +375,11 @@ class _Child:
         for name, fd in channels.items():
             threading.Thread(target=_pump, args=(fd, name, events), daemon=True).start()
         open_channels = set(channels)
-        buffers = {"reply": bytearray(), "status": bytearray()}
-        messages, received, bad_lines, overflow = [], 0, 0, False
+        buffers, replies = {"status": bytearray()}, _LineBuffer()
+        messages, bad_lines, overflow = [], 0, False
+        room, containers = self.budget.share()
+        seen: set[str] = set()  # "started" and "import-failed": the first of each counts
         progress, timed_out_at = -1, None  # request in progress; -1 while importing
-        started = False  # the child's "started": its preloads are done, the submission's import begins
         sent_at, deadline = time.monotonic(), time.monotonic() + STARTUP_LIMIT
         try:
             while open_channels - {"output"} and timed_out_at is None:
@@ -355,32 +396,44 @@ class _Child:
                 if name == "output":
                     self.output.add(chunk)
                     continue
-                buffers[name] += chunk
                 if name != "reply":
+                    buffers[name] += chunk
                     continue
-                received += len(chunk)
-                if received > REPLY_CAP:
-                    overflow, timed_out_at = True, progress
-                    break
-                for line in _lines(buffers["reply"]):
-                    message = _parse(line)
-                    if message is None:
+                room -= len(chunk)
+                self.budget.bytes -= len(chunk)
+                overflow = room < 0
+                for line in () if overflow else replies.add(chunk):
+                    cost = line.count(b"{") + line.count(b"[")  # before parsing, which costs the memory
+                    containers -= cost
+                    self.budget.containers -= cost
+                    message = _parse(line) if containers >= 0 else None
+                    kind = _kind(message, progress, seen)
+                    if containers < 0 or (kind == "stray" and bad_lines >= STRAY_LINES):
+                        overflow = True
+                        break
+                    if kind == "stray":
+                        # forged, repeated or not JSON: only a report of reference code is kept
                         bad_lines += 1
+                        if message is not None and message.get("violations"):
+                            messages.append({"violations": message["violations"]})
                         continue
                     message.pop("seconds", None)  # only the grader's own clock says how long
                     messages.append(message)
-                    event, index = message.get("event"), message.get("i")
-                    if event == "started" and progress == -1 and not started:
-                        started, deadline = True, time.monotonic() + self.timeout
-                    if (event == "ready" and progress == -1) or (event == "done" and index == progress):
+                    seen.add(kind)
+                    if kind == "started":  # preloads done: the submission's import begins
+                        deadline = time.monotonic() + self.timeout
+                    elif kind == "answer":
                         now = time.monotonic()
-                        if event == "done":
+                        if message["event"] == "done":
                             message["seconds"] = now - sent_at  # the grader's clock, never the child's
                             if self.answered:
                                 self.answered(message)
                         progress += 1
                         sent_at, deadline = now, now + self.timeout
                         outbox.put(self.requests[progress] if progress < len(self.requests) else None)
+                if overflow:
+                    timed_out_at = progress
+                    break
         finally:
             outbox.put(None)  # no more requests: the writer closes the pipe
             if timed_out_at is not None:
@@ -411,7 +464,7 @@ class _Child:
                 open_channels.discard(name)
             elif name == "output":
                 self.output.add(chunk)
-            else:
+            elif name in buffers:  # the status; replies after the loop are not read
                 buffers[name] += chunk
 
 
@@ -450,14 +503,18 @@ def _pump(fd: int, name: str, events: queue.Queue) -> None:
             pass
 
 
-def _lines(buffer: bytearray):
-    while True:
-        end = buffer.find(b"\n")
-        if end < 0:
-            return
-        line = bytes(buffer[:end])
-        del buffer[: end + 1]
-        yield line
+def _kind(message: dict | None, progress: int, seen: set) -> str:
+    """What a reply line is to the grader now: the child's "started" or "import-failed"
+    (the first of each, while importing), the "answer" it waits for ("ready" while
+    importing, then "done" with the index of the request in progress, an int), or "stray"."""
+    if message is None:
+        return "stray"
+    event, index = message.get("event"), message.get("i")
+    if progress == -1 and event in ("started", "import-failed") and event not in seen:
+        return event
+    if (event == "ready" and progress == -1) or (event == "done" and type(index) is int and index == progress):
+        return "answer"
+    return "stray"
 
 
 def _parse(line: bytes):
@@ -523,7 +580,7 @@ def _absorb(step: _Step, first: int, outcome: RunOutcome, requests, limits: Limi
             return None
         elif event == "done" and ready:
             index = message.get("i")
-            if not isinstance(index, int) or not 0 <= index < len(requests) - first:
+            if type(index) is not int or not 0 <= index < len(requests) - first:
                 continue
             reply = outcome.replies[first + index]
             if reply.results or reply.failure:

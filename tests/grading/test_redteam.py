@@ -14,7 +14,7 @@ from pathlib import Path
 import pytest
 from conftest import HERE, HOSTILE, full_sandbox, scores
 
-from quatlearn.grading import _wire, messages, scan, sets, submissions, variants
+from quatlearn.grading import _wire, messages, run, scan, sets, submissions, variants
 from quatlearn.grading.grade import Grader, Options
 from quatlearn.grading.run import Limits, Request, run_submission
 from quatlearn.grading.secret import Secret
@@ -31,7 +31,8 @@ BATCH = {"redteam_float_index.py": ("redteam_float_index.py", {}),
          "redteam_expression_bomb.py": ("redteam_expression_bomb.py", {}),
          "redteam_sysv_ipc.py": ("redteam_sysv_ipc.py", {"MARK": IPC_KEY}),
          "redteam_keyring_1.py": ("redteam_keyring.py", {"ROLE": "write", "MARK": KEY_MARK}),
-         "redteam_keyring_2.py": ("redteam_keyring.py", {"ROLE": "read", "MARK": ""})}
+         "redteam_keyring_2.py": ("redteam_keyring.py", {"ROLE": "read", "MARK": ""}),
+         "redteam_reply_flood.py": ("redteam_reply_flood.py", {})}
 
 
 def _ipc_objects(key: int) -> list[str]:
@@ -92,6 +93,37 @@ def test_a_reply_nested_hundreds_deep_is_that_answer_s_error(batch):
     assert not result.grader_error
     assert scores(result) == {"multiply": 0, "conjugate": 1, "square": 1, "multiply+": 0}
     assert f"answer nested more than {_wire.MAX_DEPTH} levels deep" in _output(result, "multiply")
+
+
+def test_a_reply_flood_costs_its_own_answers_only(batch):
+    # was: one 24 MB line of empty objects cost the grading process 1.8 GB to parse (REPLY_CAP
+    # was 64 MB per child, counted in bytes, not in what parsing them costs), and lines that
+    # were not answers were kept, however many
+    result = batch["redteam_reply_flood"]
+    assert scores(result) == {"multiply": 0, "conjugate": 0, "square": 1, "multiply+": 0}
+    for short in ("multiply", "conjugate"):
+        assert "returned too much data" in _output(result, short)
+
+
+def test_no_reply_past_the_caps_is_ever_parsed(monkeypatch):
+    parsed = []
+
+    def parse(line):
+        parsed.append((len(line), line.count(b"{") + line.count(b"[")))
+        return real(line)
+
+    real = run._parse
+    monkeypatch.setattr(run, "_parse", parse)
+    source = (HOSTILE / "redteam_reply_flood.py").read_text()
+    quaternion = (1.0, 2.0, 3.0, 4.0)
+    outcome = run_submission(Submission.from_source(source), [
+        Request("multiply", cases=[[quaternion, quaternion]]), Request("conjugate", cases=[[quaternion]]),
+        Request("SQUARE", "value", expect="expr")], limits=Limits(timeout=2))
+    assert [reply.failure for reply in outcome.replies] == ["returned too much data"] * 2 + [""]
+    assert outcome.replies[2].results[0].ok
+    assert sum(size for size, _ in parsed) <= run.REPLY_CAP
+    assert sum(containers for _, containers in parsed) <= run.CONTAINER_CAP
+    assert len(parsed) < 3 * (run.STRAY_LINES + 10)
 
 
 def test_a_wire_value_deeper_than_the_cap_is_refused_in_process():
