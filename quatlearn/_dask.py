@@ -18,9 +18,10 @@ mixed in and broadcast against it) returns a lazy Dask array — a tuple of them
   the chunk's ``q[17]``; a NumPy argument broadcast against Dask ones keeps its own
   index). Where several entries are bad, the first chunk to fail names one of them, not
   necessarily the first. An error that cannot be placed so (chunks of unknown size, a
-  name that is no argument of the call, any other ValueError such as ``from_matrix``'s)
-  keeps its message and gets a note (``add_note``) naming the block and where it starts:
-  an index in that message counts within the block. Warnings are not moved:
+  name that is no argument of the call, any other ValueError) keeps its message and gets
+  a note (``add_note``; on Python 3.10, which prints no notes, the ``__notes__`` list
+  only) naming the block and where it starts: an index in that message counts within
+  the block. Warnings are not moved:
   ``omega_to_rpy_rates``' gimbal-lock warning names its first index within the chunk.
 
 Dask is imported only when an argument already is a Dask array (:func:`found` looks in
@@ -240,8 +241,11 @@ class Located:
         starts = [start[b] for start, b in zip(self.starts, block)]
         where = ("its chunk sizes are unknown" if any(math.isnan(s) for s in starts)
                  else f"it starts at [{', '.join(str(int(s)) for s in starts)}] of the leading axes")
-        error.add_note(f"raised by Dask block {block} ({where}): an index in the message "
-                       "counts within that block")
+        note = f"raised by Dask block {block} ({where}): an index in the message counts within that block"
+        if hasattr(error, "add_note"):
+            error.add_note(note)
+        else:  # Python 3.10: the same __notes__ list (which its tracebacks do not print)
+            error.__notes__ = [*getattr(error, "__notes__", []), note]
 
 
 class Kernel(Chunks):

@@ -326,7 +326,7 @@ def test_bad_entry_errors_pickle_with_their_parts():
     assert str(again.moved((10, 0))) == "log(): q must be non-zero; q[12, 5] is [0.0, 0.0, 0.0, 0.0]"
     assert str(BadEntryError("norm", "q", "must be finite", (), [np.nan] * 4)) == \
         "norm(): q must be finite; got [nan, nan, nan, nan]"
-    error.add_note("raised by Dask block (1,)")
+    error.__notes__ = ["raised by Dask block (1,)"]  # what add_note makes (Python ≥ 3.11)
     assert pickle.loads(pickle.dumps(error)).__notes__ == ["raised by Dask block (1,)"]
 
 
