@@ -52,6 +52,8 @@ CHILD_MINIMUM = 1 / 16
 #: reply lines per child that are not the answer the grader waits for (forged, repeated or not
 #: JSON) before it stops reading; the runner itself never writes one
 STRAY_LINES = 100
+#: why a request failed when the grader stopped reading its child early
+TOO_MUCH, TAMPERED = "returned too much data", "tampered with the answer channel"
 #: libraries imported in the child before privileges drop (and before the import deadline)
 PRELOAD = ("numpy", "numpy.linalg", "numpy.random", "sympy")
 #: seconds a child may take to start and preload (no student code runs yet: the grader's own
@@ -344,7 +346,8 @@ class _Step:
     timed_out_at: int | None  # request index in this child's list; -1 while importing
     progress: int  # requests answered (-1: the import never finished)
     bad_lines: int
-    overflow: bool
+    #: why the grader stopped reading before the child was done ("" for a time limit or none)
+    stopped: str
 
 
 class _Child:
@@ -376,7 +379,7 @@ class _Child:
             threading.Thread(target=_pump, args=(fd, name, events), daemon=True).start()
         open_channels = set(channels)
         buffers, replies = {"status": bytearray()}, _LineBuffer()
-        messages, bad_lines, overflow = [], 0, False
+        messages, bad_lines, stopped = [], 0, ""
         room, containers = self.budget.share()
         seen: set[str] = set()  # "started" and "import-failed": the first of each counts
         progress, timed_out_at = -1, None  # request in progress; -1 while importing
@@ -401,15 +404,18 @@ class _Child:
                     continue
                 room -= len(chunk)
                 self.budget.bytes -= len(chunk)
-                overflow = room < 0
-                for line in () if overflow else replies.add(chunk):
+                stopped = TOO_MUCH if room < 0 else ""
+                for line in () if stopped else replies.add(chunk):
                     cost = line.count(b"{") + line.count(b"[")  # before parsing, which costs the memory
                     containers -= cost
                     self.budget.containers -= cost
                     message = _parse(line) if containers >= 0 else None
                     kind = _kind(message, progress, seen)
                     if containers < 0 or (kind == "stray" and bad_lines >= STRAY_LINES):
-                        overflow = True
+                        stopped = TOO_MUCH
+                        break
+                    if kind == "forged":
+                        stopped = TAMPERED
                         break
                     if kind == "stray":
                         # forged, repeated or not JSON: only a report of reference code is kept
@@ -431,7 +437,7 @@ class _Child:
                         progress += 1
                         sent_at, deadline = now, now + self.timeout
                         outbox.put(self.requests[progress] if progress < len(self.requests) else None)
-                if overflow:
+                if stopped:
                     timed_out_at = progress
                     break
         finally:
@@ -443,7 +449,7 @@ class _Child:
                 handle.kill()
             handle.finish()
         status = _parse(bytes(buffers["status"]).strip()) or handle.status()
-        return _Step(messages, status, timed_out_at, progress, bad_lines, overflow)
+        return _Step(messages, status, timed_out_at, progress, bad_lines, stopped)
 
     @staticmethod
     def _next(events: queue.Queue, wait: float):
@@ -506,7 +512,8 @@ def _pump(fd: int, name: str, events: queue.Queue) -> None:
 def _kind(message: dict | None, progress: int, seen: set) -> str:
     """What a reply line is to the grader now: the child's "started" or "import-failed"
     (the first of each, while importing), the "answer" it waits for ("ready" while
-    importing, then "done" with the index of the request in progress, an int), or "stray"."""
+    importing, then "done" with the index of the request in progress, an int), "forged" (that
+    answer with an index of another type), or "stray"."""
     if message is None:
         return "stray"
     event, index = message.get("event"), message.get("i")
@@ -514,6 +521,8 @@ def _kind(message: dict | None, progress: int, seen: set) -> str:
         return event
     if (event == "ready" and progress == -1) or (event == "done" and type(index) is int and index == progress):
         return "answer"
+    if event == "done" and index == progress:  # 0.0 or True for 0 or 1: only a forgery says that
+        return "forged"
     return "stray"
 
 
@@ -552,7 +561,7 @@ def outcome_of(messages: list[dict], requests: list[Request], limits: Limits,
     and output cap as for a real child."""
     outcome = RunOutcome(replies=[Reply() for _ in requests], sandbox=sandbox)
     ready = any(message.get("event") == "ready" for message in messages)
-    step = _Step(messages, {}, None, len(requests) if ready else -1, 0, False)
+    step = _Step(messages, {}, None, len(requests) if ready else -1, 0, "")
     _absorb(step, 0, outcome, requests, limits, submission)
     output = _Output()
     output.add(printed)
@@ -591,19 +600,19 @@ def _absorb(step: _Step, first: int, outcome: RunOutcome, requests, limits: Limi
             if isinstance(violations, list):
                 reply.violations = [v for v in violations[:20] if isinstance(v, dict)]
     if step.timed_out_at is not None:
-        what = "returned too much data" if step.overflow else f"timed out after {limits.timeout:g} s"
+        what = step.stopped or f"timed out after {limits.timeout:g} s"
         if step.timed_out_at < 0:
             _fail_all(outcome, first, f"{what} while importing the submission", {"type": "Timeout"})
             for reply in outcome.replies[first:]:
-                reply.timed_out = reply.during_import and not step.overflow
+                reply.timed_out = reply.during_import and not step.stopped
             return None
         index = first + step.timed_out_at
         if index >= len(requests):
             outcome.events.append(f"the process did not exit after answering; {what} and was killed")
             return None
         outcome.replies[index].failure = what
-        outcome.replies[index].timed_out = not step.overflow
-        outcome.replies[index].seconds = None if step.overflow else limits.timeout
+        outcome.replies[index].timed_out = not step.stopped
+        outcome.replies[index].seconds = None if step.stopped else limits.timeout
         outcome.events.append(f"{requests[index].answer}: {what}")
         return index + 1
     done = first + step.progress if ready else first

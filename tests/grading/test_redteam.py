@@ -32,7 +32,8 @@ BATCH = {"redteam_float_index.py": ("redteam_float_index.py", {}),
          "redteam_sysv_ipc.py": ("redteam_sysv_ipc.py", {"MARK": IPC_KEY}),
          "redteam_keyring_1.py": ("redteam_keyring.py", {"ROLE": "write", "MARK": KEY_MARK}),
          "redteam_keyring_2.py": ("redteam_keyring.py", {"ROLE": "read", "MARK": ""}),
-         "redteam_reply_flood.py": ("redteam_reply_flood.py", {})}
+         "redteam_reply_flood.py": ("redteam_reply_flood.py", {}),
+         "redteam_patched_json.py": ("redteam_patched_json.py", {})}
 
 
 def _ipc_objects(key: int) -> list[str]:
@@ -75,15 +76,25 @@ def _output(result, short: str) -> str:
 # -- the answer channel -------------------------------------------------------------------------
 
 
-def test_a_forged_reply_with_float_indices_and_no_results_scores_nothing(batch):
+@pytest.mark.parametrize("name", ["redteam_float_index", "redteam_patched_json"])
+def test_a_forged_reply_with_float_indices_and_no_results_scores_nothing(batch, name):
     # was: "done" lines with "i": 0.0, 1.0, ... and no results passed every function check in
     # full (the grader moved on to the next request, the reply stayed empty, and an empty
-    # reply failed no case), and made the expression check crash the grader with IndexError
-    result = batch["redteam_float_index"]
+    # reply failed no case), and made the expression check crash the grader with IndexError;
+    # forged with os.write on every descriptor, or by patching the json module the runner uses
+    result = batch[name]
     assert not result.grader_error
     assert result.score == 0 and scores(result) == {"multiply": 0, "conjugate": 0, "square": 0, "multiply+": 0}
     for check in result.checks:
-        assert "passed" not in check.output
+        assert check.output == "tampered with the answer channel (the other checks still ran)"
+
+
+def test_a_reply_without_a_result_per_case_scores_nothing_in_process(grader):
+    from quatlearn.grading.check import NO_ANSWER, Context
+
+    for check in grader.public_checks:
+        scored = check.score(run.Reply(results=[]), Context(None, grader.limits, Submission("")))
+        assert (scored.score, scored.output) == (0, NO_ANSWER)
 
 
 def test_a_reply_nested_hundreds_deep_is_that_answer_s_error(batch):
