@@ -13,8 +13,9 @@ including ones that escaped with ``setsid`` or a double fork, which the subreape
 — and writes one JSON status line (exit code or signal) on STATUS_FD, which the worker
 cannot reach.
 
-Worker: moves to its own process group, applies the resource limits, drops to the slot's
-uid, installs the import guard, then compiles and executes the submission, and then reads
+Worker: moves to its own process group, applies the resource limits, takes network and IPC
+namespaces of its own, drops to the slot's uid (emptying the uid's keyrings), installs the
+import guard, then compiles and executes the submission, and then reads
 the requests from REQUEST_FD one JSON line at a time, answering each on REPLY_FD before it reads
 the next: the grader sends a request only after the previous one was answered, so at any
 moment the student's code has seen no request after the one it is answering (hidden inputs

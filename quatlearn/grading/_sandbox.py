@@ -8,8 +8,9 @@ What a child gets, strongest first (``describe()`` says which one applies):
 
 * **full** (Linux, run as root): resource limits, a dedicated unprivileged uid per job slot
   (it cannot raise its limits, signal the grader or read root-only files), no new privileges,
-  a fresh network namespace where the kernel allows it, and a child-subreaper supervisor that
-  finds descendants which escaped with ``setsid`` or a double fork. Where the machine has
+  fresh network and System V IPC namespaces where the kernel allows them, the uid's keyrings
+  emptied before and after each run (``clear_keyrings``), and a child-subreaper supervisor
+  that finds descendants which escaped with ``setsid`` or a double fork. Where the machine has
   them: a cgroup per submission (total memory and processes, ``create_cgroup``) and a mount
   namespace with private world-writable folders and the submissions folder hidden
   (``private_folders``); otherwise per-process caps and a sweep of the slot uid's files.

@@ -9,8 +9,11 @@ k+1 is written only once the answer to request k has been read, so the student's
 holds an input (a hidden one included) before the check that uses it runs. Each request has its own
 wall-clock limit: when it runs over, or the worker dies (``os._exit``, a signal, the memory
 limit), that request is marked and a fresh child carries on with the next one, so that one
-bad function does not cost the other checks. The student's printed output is captured and
-capped; it is never parsed.
+bad function does not cost the other checks. Only the answer the grader waits for is kept
+(``done`` with the request's own index); replies are capped per submission, in bytes and in
+JSON objects and lists counted before parsing (``REPLY_CAP``, ``CONTAINER_CAP``), so that no
+reply can exhaust the grader. The student's printed output is captured and capped; it is
+never parsed.
 
     outcome = run_submission(Submission.from_source("def f(): return 1\\n"),
                              [Request("f", "call", cases=[[]])], limits=Limits(timeout=3))
