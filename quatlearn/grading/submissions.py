@@ -9,10 +9,12 @@ from that sub-folder.
 The grader runs as root, so nothing here follows a link or opens anything but a regular
 file: each file is opened with ``O_NOFOLLOW`` (``O_NONBLOCK``, so a FIFO cannot hang the
 grader) relative to its folder's descriptor, checked with ``fstat`` after opening, and read
-up to ``MAX_SUBMISSION`` bytes (a folder: all its files together). A link anywhere in a
-submission (the path itself, its folder, the sub-folder, a helper) or a special file (FIFO,
-device, socket) refuses the submission with the reason: a zero-score result, never the file
-the link points to. A ``.py`` file is decoded the way Python reads source (a BOM or a coding
+up to ``MAX_SUBMISSION`` bytes of Python (a folder: all its files together; a notebook file
+up to ``MAX_NOTEBOOK`` bytes and ``MAX_NOTEBOOK_CONTAINERS`` JSON objects and lists, for
+its outputs, with its code cells up to ``MAX_SUBMISSION``). A link anywhere in a submission
+(the path itself, its folder, the sub-folder, a helper) or a special file (FIFO, device,
+socket) refuses the submission with the reason: a zero-score result, never the file the
+link points to. A ``.py`` file is decoded the way Python reads source (a BOM or a coding
 line; UTF-8 otherwise); one that does not decode, or that holds NUL bytes, is refused with
 the reason.
 
@@ -46,7 +48,15 @@ from ..exercise import is_self_check_cell
 __all__ = ["MAX_HELPERS", "MAX_SUBMISSION", "Submission", "hidden_name", "list_submissions", "load_submission",
            "notebook_source", "read_regular", "report_name", "shown"]
 
+#: the most bytes of Python a submission may hold: a .py file, a notebook's code cells, or all
+#: the files of a folder submission together
 MAX_SUBMISSION = 2 * 1024 * 1024
+#: a notebook file's own caps: its outputs (plots, interactive figures) may be far larger than
+#: its code, but it is parsed whole in the grading process, so its JSON objects and lists
+#: (counted outside strings, before parsing) are capped too
+MAX_NOTEBOOK = 32 * 1024 * 1024
+MAX_NOTEBOOK_CONTAINERS = 200_000
+_JSON_STRING = re.compile(rb'"(?:[^"\\]+|\\.)*"')
 #: the most helper modules a folder submission may hold
 MAX_HELPERS = 64
 _SOURCES = (".py", ".ipynb")
@@ -234,14 +244,23 @@ def load_submission(path: str | os.PathLike, template: str = "student.py") -> Su
     if stat.S_ISDIR(info.st_mode):
         return _load_folder(path, template)
     name = shown(path.stem)
-    data, why = read_regular(path)
+    data, why = read_regular(path, limit=_read_limit(path.name))
     if data is None:
         return _refused(name, f"the submission {shown(path.name)}", why)
     return _decode_file(data, path.name, name)
 
 
+def _read_limit(file_name: str) -> int:
+    return MAX_NOTEBOOK if file_name.endswith(".ipynb") else MAX_SUBMISSION
+
+
 def _decode_file(data: bytes, file_name: str, name: str) -> Submission:
     if file_name.endswith(".ipynb"):
+        containers = sum(map(_JSON_STRING.sub(b"", data).count, (b"{", b"[")))
+        if containers > MAX_NOTEBOOK_CONTAINERS:
+            return Submission("", name, problem=(
+                f"the notebook holds more than {MAX_NOTEBOOK_CONTAINERS:,} JSON objects and lists; "
+                "clear its outputs (Edit → Clear Outputs of All Cells), save it and hand it in again"))
         try:
             text = data.decode("utf-8-sig")
         except UnicodeDecodeError as error:
@@ -270,9 +289,10 @@ class _Folder:
         return sorted(os.scandir(self.fd if self.fd is not None else self.path), key=lambda e: os.fsencode(e.name))
 
     def read(self, name: str) -> tuple[bytes | None, str]:
+        limit = _read_limit(name)
         if self.fd is not None:
-            return read_regular(name, dir_fd=self.fd)
-        return read_regular(self.path / name)
+            return read_regular(name, dir_fd=self.fd, limit=limit)
+        return read_regular(self.path / name, limit=limit)
 
     def close(self) -> None:
         if self.fd is not None:
@@ -338,7 +358,7 @@ def _read_folder(folders: list[_Folder], name: str, template: str) -> Submission
         return Submission("", name, problem=(
             "a helper module may not be called submission.py (the grader runs your main file "
             "under that name); rename it"))
-    helpers, total = [], len(data)
+    helpers, total = [], len(loaded.source.encode("utf-8", "surrogatepass"))  # a notebook: its code
     for entry in sources:
         if entry is main or not entry.name.endswith(".py"):
             continue
@@ -374,8 +394,9 @@ def notebook_source(text: str, name: str = "submission") -> Submission:
     skipped and noted; a notebook that is not JSON, or whose code holds NUL bytes or text that
     is not Unicode, is refused with the reason.
     """
-    if len(text) > MAX_SUBMISSION:
-        return Submission("", name, problem=f"the notebook is larger than {MAX_SUBMISSION // 2**20} MB")
+    if len(text) > MAX_NOTEBOOK:
+        return Submission("", name, problem=f"the notebook is larger than {MAX_NOTEBOOK // 2**20} MB; clear "
+                                            "its outputs (Edit → Clear Outputs of All Cells) and save it again")
     try:
         notebook = json.loads(text)
     except (ValueError, RecursionError) as error:
@@ -416,6 +437,9 @@ def notebook_source(text: str, name: str = "submission") -> Submission:
     source = "\n".join(text for text, _ in lines) + "\n"
     if "\x00" in source:
         return Submission("", name, problem="the notebook's code contains NUL characters; remove them")
+    if len(source) > MAX_SUBMISSION:
+        return Submission("", name, problem=f"the notebook's code cells hold more than "
+                                            f"{MAX_SUBMISSION // 2**20} MB of text")
     try:
         source.encode("utf-8")
     except UnicodeEncodeError:

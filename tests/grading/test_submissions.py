@@ -5,7 +5,9 @@ own `quatlearn check`)."""
 
 from __future__ import annotations
 
+import base64
 import json
+import os
 import shutil
 from pathlib import Path
 
@@ -18,7 +20,7 @@ from quatlearn.grading import _sandbox, sets
 from quatlearn.grading.grade import Grader, Options
 from quatlearn.grading.secret import Secret
 from quatlearn.grading.sets import ExerciseSet
-from quatlearn.grading.submissions import load_submission
+from quatlearn.grading.submissions import MAX_SUBMISSION, load_submission
 
 HERE = Path(__file__).parent
 TINY = HERE / "sets" / "tiny"
@@ -148,6 +150,46 @@ def test_a_notebook_with_magics_is_graded_and_the_report_says_what_was_left_out(
     assert "- notebook: cell 1: skipped the whole cell (cell magic %%time)" in result.output
     assert "- notebook: cell 2, line 1: dropped the shell command !pip install scipy" in result.output
     assert "- notebook: cell 2, line 2: dropped the IPython line %matplotlib inline" in result.output
+
+
+def _with_outputs(notebook: dict, megabytes: float) -> dict:
+    """``notebook`` with the outputs a run leaves: a PNG figure and an interactive figure
+    whose script (as plotly embeds it) is full of braces and brackets inside a string."""
+    png = base64.b64encode(os.urandom(int(megabytes * 2**20 * 3 / 8))).decode()
+    script = "<script>" + 'function f(a){return [a, {b: "x\\"y"}]};' * int(megabytes * 2**20 / 80) + "</script>"
+    for cell in notebook["cells"]:
+        if cell["cell_type"] == "code":
+            cell["outputs"] = [{"output_type": "display_data", "metadata": {},
+                                "data": {"image/png": png, "text/html": script}}]
+    return notebook
+
+
+def test_a_notebook_with_megabytes_of_outputs_is_graded_on_its_code(strict, tmp_path):
+    """Figures and interactive plots make a notebook many times larger than its code: it is
+    graded (its code cells are what the 2 MB cap is for), however large its outputs are up to
+    32 MB, and the braces inside their strings do not count as JSON containers."""
+    path = tmp_path / "olu.ipynb"
+    path.write_text(json.dumps(_with_outputs(percent.notebook(SOLUTION), 4)))
+    assert path.stat().st_size > 2 * MAX_SUBMISSION  # refused whole before
+    assert scores(strict.grade(path)) == FULL
+    folder = tmp_path / "olu-folder"  # the same as a folder submission with a helper
+    folder.mkdir()
+    shutil.copy(path, folder / "student.ipynb")
+    (folder / "helper.py").write_text("HELPER = 1\n")
+    assert scores(strict.grade(folder)) == FULL
+
+
+@pytest.mark.parametrize("content, says", [
+    (lambda: json.dumps(_with_outputs(percent.notebook(SOLUTION), 40)), "big.ipynb is larger than 32 MB"),
+    (lambda: '{"cells": [' + "[]," * 250_000 + "[]]}", "more than 200,000 JSON objects and lists"),
+    (lambda: json.dumps(percent.notebook(SOLUTION + "\n# " + "x" * (3 * 2**20) + "\n")),
+     "the notebook's code cells hold more than 2 MB of text"),
+], ids=["over-32-MB", "container-bomb", "code-over-2-MB"])
+def test_a_notebook_beyond_its_caps_is_refused_with_the_reason(tmp_path, content, says):
+    path = tmp_path / "big.ipynb"
+    path.write_text(content())
+    submission = load_submission(path)
+    assert says in submission.problem and not submission.source
 
 
 def test_a_manifest_without_imports_gets_the_documented_default(tmp_path):
