@@ -128,7 +128,9 @@ def _bandwidth(results: dict) -> list[str]:
         notes.append(
             f"Traffic floor (`traffic.py`, N = {size_label(floors['n'])}, median): a kernel built like the "
             "generated ones that loads every input component and stores every output, with no "
-            "arithmetic — what this machine gives that pattern of loads and stores.")
+            "arithmetic — what this machine gives that pattern of loads and stores. It is timed "
+            "alternately with quatlearn's `out=` call on the same inputs (the Targets rows give "
+            "both), since this machine's bandwidth moves between moments of one run.")
     elif "error" in floors:
         notes.append(f"Traffic floors: {floors['error']}")
     return lines + _table(header, rows) + notes

@@ -87,7 +87,8 @@ def batched_targets(rows: list[dict], gb_per_s: float, peers: list[str],
         limit = limit_ns(op, gb_per_s)
         for name, bound in zip((out, allocating), bounds):
             title = f"{op} {at}, {'out=' if name == out else 'allocating'}"
-            targets.append(_ratio_target(b, title, name, op, big, limit, bound, floors.get(op)))
+            floor = floors.get(op) if name == out else None  # the floor is timed beside out=
+            targets.append(_ratio_target(b, title, name, op, big, limit, bound, floor))
     limit = limit_ns("from_rpy", gb_per_s)
     targets.append(_ratio_target(b, f"from_rpy {at}, allocating", allocating, "from_rpy", big, limit,
                                  RPY_RATIO))
@@ -111,8 +112,10 @@ def _ratio_target(b: _Batched, title: str, name: str, op: str, n: int, limit: fl
         return Target(title, goal, "not measured", "n/a")
     best = b.best(name, op, n) or ns
     measured = f"{ns / limit:.2f}× ({_fmt(ns)}; fastest repeat {best / limit:.2f}×; limit {limit:.3g} ns"
-    if floor:  # the same loads and stores without arithmetic: what the machine gives this pattern
-        measured += f"; traffic floor {_fmt(floor['ns_per_element'])}, {ns / floor['ns_per_element']:.2f}× it"
+    if floor:  # the same loads and stores without arithmetic, timed alternately with out=
+        measured += (f"; traffic floor {_fmt(floor['ns_per_element'])}, out= timed beside it "
+                     f"{_fmt(floor['ours_ns_per_element'])}: "
+                     f"{floor['ours_ns_per_element'] / floor['ns_per_element']:.2f}× the floor")
     return Target(title, goal, measured + ")", _status(ns / limit <= bound))
 
 

@@ -18,7 +18,7 @@ import time
 
 import numpy as np
 
-from cases import OPERATIONS
+from cases import OPERATIONS, make_inputs
 
 BLOCK = 1024
 
@@ -53,21 +53,35 @@ def _compiled(op: str):
 
 
 def measure(n: int, repeats: int, ops: list[str]) -> dict:
-    """``{op: {"ns_per_element": median, "best_ns_per_element": fastest}}`` over ``repeats``
-    calls on ``n`` rows, after one warm-up call (which compiles)."""
-    rng = np.random.default_rng(7)
+    """``{op: {"ns_per_element", "best_ns_per_element", "ours_ns_per_element"}}``: the floor
+    kernel and quatlearn's ``out=`` call on the same inputs (``n`` rows), timed alternately
+    ``repeats`` times after a warm-up call of each, so that both meet the same moment of the
+    machine (a shared VM's bandwidth moves between runs); medians, and the floor's fastest."""
+    import quatlearn as ql
+
+    from ours import _SIGNATURES, _case_factory
+
+    inputs = make_inputs(n)
     found = {}
     for op in ops:
         kernel = _compiled(op)
-        arrays = [rng.standard_normal(n * width) for width in OPERATIONS[op].inputs]
+        ours = _case_factory(ql, op, with_out=True)(inputs).call
+        arrays = [np.ascontiguousarray(a).ravel() for a in _SIGNATURES[op][1](inputs)]
         out = np.empty(n * OPERATIONS[op].writes)
         kernel(*arrays, out)
-        seconds = []
+        ours()
+        floor_s, ours_s = [], []
         for _ in range(repeats):
-            start = time.perf_counter()
-            kernel(*arrays, out)
-            seconds.append(time.perf_counter() - start)
-        found[op] = {"ns_per_element": float(np.median(seconds)) / n * 1e9,
-                     "best_ns_per_element": min(seconds) / n * 1e9}
+            floor_s.append(_seconds(lambda: kernel(*arrays, out)))
+            ours_s.append(_seconds(ours))
+        found[op] = {"ns_per_element": float(np.median(floor_s)) / n * 1e9,
+                     "best_ns_per_element": min(floor_s) / n * 1e9,
+                     "ours_ns_per_element": float(np.median(ours_s)) / n * 1e9}
         del arrays, out
     return found
+
+
+def _seconds(call) -> float:
+    start = time.perf_counter()
+    call()
+    return time.perf_counter() - start
