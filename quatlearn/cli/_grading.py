@@ -13,14 +13,8 @@ from rich.table import Table
 
 from ..errors import GradingError, UnknownNameError
 from ..grading import messages, sets
+from ..grading.grade import MIN_MEMORY_MB, TIMEOUT_RANGE
 from ..grading.report import SubmissionResult
-
-
-#: the range ``--timeout`` accepts (seconds per check)
-TIMEOUT_RANGE = (0.1, 3600.0)
-#: the least ``--memory`` (MB): a correct submission importing numpy needs about 150 MB of
-#: address space in the sandboxed child; below this every submission would fail to import
-MIN_MEMORY_MB = 256
 
 
 def _timeout(text: str) -> float:

@@ -38,18 +38,36 @@ from .secret import Secret, course_secret
 from .sets import ExerciseSet
 from .submissions import Submission
 
-__all__ = ["Grader", "Options", "draw_checks", "finish", "flag_other_variant", "variant_values"]
+__all__ = ["MIN_MEMORY_MB", "TIMEOUT_RANGE", "Grader", "Options", "draw_checks", "finish", "flag_other_variant", "variant_values"]
+
+
+#: the per-check time limits (s) a grading accepts
+TIMEOUT_RANGE = (0.1, 3600.0)
+#: the least memory limit (MB): a correct submission importing numpy needs about 150 MB of
+#: address space in the sandboxed child, so below this every submission would fail to import
+MIN_MEMORY_MB = 256
 
 
 @dataclass(frozen=True)
 class Options:
-    """How to grade: per-check time limit (s), memory limit (MB), whether hidden checks run,
-    and the course secret they are drawn from (default: ``secret.course_secret()``)."""
+    """How to grade: per-check time limit (s; None: the set's), memory limit (MB), whether
+    hidden checks run, and the course secret they are drawn from (default:
+    ``secret.course_secret()``). A limit outside :data:`TIMEOUT_RANGE` or below
+    :data:`MIN_MEMORY_MB` is a ValueError, never replaced by a default."""
 
     timeout: float | None = None
     memory_mb: int = 2048
     hidden: bool = True
     secret: Secret = field(default_factory=course_secret)
+
+    def __post_init__(self):
+        low, high = TIMEOUT_RANGE
+        if self.timeout is not None and not (isinstance(self.timeout, (int, float))
+                                             and low <= self.timeout <= high):  # NaN fails too
+            raise ValueError(f"timeout must be seconds per check from {low:g} to {high:g}; got {self.timeout!r}")
+        if isinstance(self.memory_mb, bool) or not isinstance(self.memory_mb, int) or self.memory_mb < MIN_MEMORY_MB:
+            raise ValueError(f"memory_mb must be a whole number of MB, at least {MIN_MEMORY_MB} (the child "
+                             f"needs about 150 MB to import numpy); got {self.memory_mb!r}")
 
 
 class Grader:
@@ -58,7 +76,7 @@ class Grader:
     def __init__(self, exercise_set: ExerciseSet, options: Options | None = None, jobs: int = 1):
         self.set, self.options, self.jobs = exercise_set, options or Options(), max(1, jobs)
         self.limits = Limits(memory_mb=self.options.memory_mb,
-                             timeout=self.options.timeout or exercise_set.timeout)
+                             timeout=exercise_set.timeout if self.options.timeout is None else self.options.timeout)
         self._workers = [Equivalence(memory_mb=self.options.memory_mb) for _ in range(self.jobs)]
         self.preload = tuple(dict.fromkeys(PRELOAD + exercise_set.preload))
         self._zygotes = [Zygote(self.preload, child_env(tempfile.gettempdir())) if FORK else None

@@ -5,6 +5,7 @@ from __future__ import annotations
 import csv
 import json
 import os
+import re
 import shutil
 import stat
 import subprocess
@@ -50,6 +51,22 @@ def test_limits_out_of_range_exit_2_naming_the_option(course, capsys, verb, opti
     assert stop.value.code == 2
     err = capsys.readouterr().err
     assert f"argument {option}: expected" in err and repr(value) in err and "Traceback" not in err
+
+
+@pytest.mark.parametrize("limits, says", [
+    ({"timeout": 0}, "timeout must be seconds per check from 0.1 to 3600; got 0"),
+    ({"timeout": float("nan")}, "got nan"), ({"timeout": "3"}, "got '3'"), ({"timeout": 1e4}, "got 10000.0"),
+    ({"memory_mb": -1}, "memory_mb must be a whole number of MB, at least 256"), ({"memory_mb": 100}, "got 100"),
+    ({"memory_mb": 512.0}, "got 512.0"), ({"memory_mb": True}, "got True")])
+def test_grading_options_refuse_limits_that_would_grade_nothing(limits, says):
+    """The library refuses what the command line refuses: Options(timeout=0) once meant the
+    set's default, silently."""
+    from quatlearn.grading.grade import Options
+    from quatlearn.grading.secret import Secret
+
+    with pytest.raises(ValueError, match=re.escape(says)):
+        Options(secret=Secret(b"7", "test"), **limits)
+    assert Options(timeout=0.1, memory_mb=256, secret=Secret(b"7", "test")).timeout == 0.1
 
 
 def test_out_with_one_submission_is_refused(course, capsys):
