@@ -76,9 +76,10 @@ def numba_kernel(function: str, parallel: bool):
 def _variant(function: FunctionType, variant: str) -> FunctionType:
     """``function`` under the qualified name ``<name>.<variant>``. Numba's on-disk cache
     names its files by qualified name and keys them by signature and CPU, not by options
-    such as ``parallel`` (numba issue 6845): the serial and the parallel compilation of one
-    function would share a cache entry, and whichever was cached first would serve both —
-    a parallel call running on one thread, or a small call paying for a thread launch."""
+    such as ``parallel`` (https://github.com/numba/numba/issues/6845): the serial and the
+    parallel compilation of one function would share a cache entry, and whichever was
+    cached first would serve both — a parallel call running on one thread, or a small call
+    paying for a thread launch."""
     copy = FunctionType(function.__code__, function.__globals__, function.__name__,
                         function.__defaults__, function.__closure__)
     copy.__qualname__ = f"{function.__qualname__}.{variant}"
