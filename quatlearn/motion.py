@@ -165,19 +165,18 @@ def log(q, out=None) -> np.ndarray:
     """
     q = _array("log", "q", q)
     _nonzero("log", "q", q)
-    scale = np.abs(q).max(axis=-1)
-    _, exponent = np.frexp(scale)
-    unit_scale = np.ldexp(q, -exponent[..., None])
-    result = np.empty(q.shape)
-    # ln‖2^-e q‖ + e ln 2: the norm of the exactly scaled q neither overflows nor underflows;
-    # near the unit sphere ½ log1p(‖q‖² − 1) with ‖q‖² − 1 summed exactly (quatlearn._log_norm)
-    result[..., 0] = _numpy().log_norm(unit_scale) + exponent * math.log(2.0)
     wide = q.astype(np.float64, copy=False)
     with np.errstate(over="ignore"):  # a huge q's ‖q‖² is inf: not near the unit sphere
         squared = np.einsum("...i,...i->...", wide, wide)
     near = (squared >= NEAR_UNIT[0]) & (squared <= NEAR_UNIT[1])
+    result = np.empty(q.shape)
+    # near the unit sphere ½ log1p(‖q‖² − 1) with ‖q‖² − 1 summed exactly (quatlearn._log_norm);
+    # elsewhere ln‖2^-e q‖ + e ln 2: the norm of the exactly scaled q neither overflows nor underflows
     result[near, 0] = log_norm_near_unit(*np.moveaxis(wide[near], -1, 0), np.log1p)
-    result[..., 1:] = _split_kernel("log_vector", q.astype(np.float64, copy=False))
+    far = q[~near]
+    _, exponent = np.frexp(np.abs(far).max(axis=-1))
+    result[~near, 0] = _numpy().log_norm(np.ldexp(far, -exponent[..., None])) + exponent * math.log(2.0)
+    result[..., 1:] = _split_kernel("log_vector", wide)
     return _store("log", result, out, q.dtype)
 
 
