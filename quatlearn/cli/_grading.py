@@ -13,17 +13,17 @@ from rich.table import Table
 
 from ..errors import GradingError, UnknownNameError
 from ..grading import messages, sets
-from ..grading.grade import MIN_MEMORY_MB, TIMEOUT_RANGE
+from ..grading.grade import MIN_MEMORY_MB, TIMEOUT_RANGE, memory_accepted, timeout_accepted
 from ..grading.report import SubmissionResult
 
 
 def _timeout(text: str) -> float:
-    low, high = TIMEOUT_RANGE
     try:
         seconds = float(text)
     except ValueError:
         seconds = math.nan
-    if not low <= seconds <= high:  # NaN fails too
+    if not timeout_accepted(seconds):
+        low, high = TIMEOUT_RANGE
         raise argparse.ArgumentTypeError(f"expected seconds per check from {low:g} to {high:g}; got {text!r}")
     return seconds
 
@@ -33,7 +33,7 @@ def _memory(text: str) -> int:
         megabytes = int(text)
     except ValueError:
         megabytes = -1
-    if megabytes < MIN_MEMORY_MB:
+    if not memory_accepted(megabytes):
         raise argparse.ArgumentTypeError(
             f"expected a whole number of MB, at least {MIN_MEMORY_MB} (the child needs about 150 MB "
             f"to import numpy); got {text!r}")

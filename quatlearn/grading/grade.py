@@ -38,7 +38,8 @@ from .secret import Secret, course_secret
 from .sets import ExerciseSet
 from .submissions import Submission
 
-__all__ = ["MIN_MEMORY_MB", "TIMEOUT_RANGE", "Grader", "Options", "draw_checks", "finish", "flag_other_variant", "variant_values"]
+__all__ = ["MIN_MEMORY_MB", "TIMEOUT_RANGE", "Grader", "Options", "draw_checks", "finish", "flag_other_variant",
+           "memory_accepted", "timeout_accepted", "variant_values"]
 
 
 #: the per-check time limits (s) a grading accepts
@@ -46,6 +47,17 @@ TIMEOUT_RANGE = (0.1, 3600.0)
 #: the least memory limit (MB): a correct submission importing numpy needs about 150 MB of
 #: address space in the sandboxed child, so below this every submission would fail to import
 MIN_MEMORY_MB = 256
+
+
+def timeout_accepted(seconds) -> bool:
+    """Whether ``seconds`` is a number in :data:`TIMEOUT_RANGE` (NaN is not)."""
+    low, high = TIMEOUT_RANGE
+    return isinstance(seconds, (int, float)) and not isinstance(seconds, bool) and low <= seconds <= high
+
+
+def memory_accepted(megabytes) -> bool:
+    """Whether ``megabytes`` is a whole number of at least :data:`MIN_MEMORY_MB`."""
+    return isinstance(megabytes, int) and not isinstance(megabytes, bool) and megabytes >= MIN_MEMORY_MB
 
 
 @dataclass(frozen=True)
@@ -61,11 +73,10 @@ class Options:
     secret: Secret = field(default_factory=course_secret)
 
     def __post_init__(self):
-        low, high = TIMEOUT_RANGE
-        if self.timeout is not None and not (isinstance(self.timeout, (int, float))
-                                             and low <= self.timeout <= high):  # NaN fails too
+        if self.timeout is not None and not timeout_accepted(self.timeout):
+            low, high = TIMEOUT_RANGE
             raise ValueError(f"timeout must be seconds per check from {low:g} to {high:g}; got {self.timeout!r}")
-        if isinstance(self.memory_mb, bool) or not isinstance(self.memory_mb, int) or self.memory_mb < MIN_MEMORY_MB:
+        if not memory_accepted(self.memory_mb):
             raise ValueError(f"memory_mb must be a whole number of MB, at least {MIN_MEMORY_MB} (the child "
                              f"needs about 150 MB to import numpy); got {self.memory_mb!r}")
 
